@@ -172,3 +172,12 @@ def _common_spacing(f: np.ndarray, rtol: float) -> float:
         if np.all(np.abs(f - k * d) <= rtol * 1e3 * np.maximum(f, d)):
             return d
     raise GridError("the frequencies have no common spacing: give d_omega explicitly")
+
+
+def sine_amplitude(amplitude, phase):
+    """Complex amplitude X of ``a sin(omega t + phase)`` in this module's convention.
+
+    ``a sin(omega t + phase) = Re[a (-i) e^{i phase} e^{i omega t}]``. The report writes its waves and
+    its wave loads as sines (Appendix A), so every table enters the FFT grid through this function.
+    """
+    return np.asarray(amplitude) * np.exp(1j * (np.asarray(phase) - np.pi / 2))

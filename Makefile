@@ -1,0 +1,44 @@
+# The project's two commands: `make book` and `make test`. Each sets itself up on a fresh machine.
+SHELL := /bin/bash
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.swathlib-installed
+VENDOR := book/_vendor/.stamp
+export CAPYTAINE_CACHE_DIR ?= $(CURDIR)/.cache/capytaine
+export MPLBACKEND ?= Agg
+
+.PHONY: book test setup chromium clean
+
+# The virtual environment, from the pinned environment.txt, with swathlib installed (editable).
+$(STAMP): environment.txt pyproject.toml
+	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info[:2] == (3, 11) else "make: Python 3.11 is needed (set PYTHON=/path/to/python3.11)")'
+	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r environment.txt
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	@touch $@
+
+setup: $(STAMP) $(VENDOR)
+
+# MathJax, RequireJS and the widget manager from npm, so that the book loads nothing from a CDN.
+$(VENDOR): tools/vendor_book_assets.sh
+	bash tools/vendor_book_assets.sh
+
+# Debian's chromium for the rendered-book browser tests (Playwright drives it; it never downloads a browser).
+chromium:
+	@if command -v chromium >/dev/null 2>&1; then :; \
+	elif [ "$$(id -u)" = 0 ]; then \
+	  echo "installing Debian's chromium for the browser tests"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; \
+	else \
+	  echo "make test needs Debian's chromium for the browser tests: run 'sudo apt-get install chromium', then 'make test' again" >&2; exit 1; \
+	fi
+
+book: $(STAMP) $(VENDOR)
+	$(BIN)/jupyter-book build . --all -W -n --keep-going
+
+test: book chromium
+	$(BIN)/python -m pytest -n 2 --dist loadgroup
+
+clean:
+	rm -rf _build

@@ -1,0 +1,3 @@
+# Table of contents: one executed notebook per chapter, in the order of the report.
+format: jb-book
+root: book/intro

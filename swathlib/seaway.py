@@ -1,0 +1,221 @@
+"""The seaway of Appendix A: the Pierson-Moskowitz spectrum, encounter frequency, sine waves, kinematics.
+
+Design note
+-----------
+Appendix A approximates the seaway by a finite sum of sine waves ``a_i sin(omega_e,i t + gamma_i)``,
+with ``omega_e,i`` on a uniform grid of *encounter* frequencies (head seas, 10 kn) or wave frequencies
+(0 kn). The printed amplitudes are not the textbook ``sqrt(2 S(omega) d_omega)``: each amplitude is
+half the significant height of its frequency band, ``a_i = 2 sqrt(m0_i)`` with ``m0_i`` the variance
+of the spectrum over the band ``[omega_i - d_omega/2, omega_i + d_omega/2]`` (see
+:func:`sine_wave_amplitudes`). The sea therefore carries twice the variance of the spectrum
+(``sum a_i^2 / 2 = 2 m0``): its significant height is ``sqrt(2) H1/3``. Both conventions are here.
+
+Frequencies: ``omega`` is the wave (absolute) frequency, ``omega_e`` the encounter frequency seen by
+the craft moving at ``U0`` with heading ``beta`` (180 deg = head seas, report's notation):
+``omega_e = omega - omega^2 U0 cos(beta) / g`` (deep water).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy import integrate
+
+from .constants import G, KNOT
+
+__all__ = [
+    "wind_speed_knots", "pierson_moskowitz", "encounter_frequency", "wave_frequency",
+    "encounter_spectrum", "band_variance", "sine_wave_amplitudes", "textbook_amplitudes",
+    "random_phases", "elevation", "orbital_velocity",
+]
+
+# Appendix A constants of the printed formula P(omega) = A / omega^5 exp(-B / (V_w omega)^4).
+_PM_A = 0.77898        # m^2 s^-4  (about 0.0081 g^2)
+_PM_B = 97715.0        # knots^4 s^-4
+_PM_WIND = 18.82       # knots per sqrt(m), in V_w = 18.82 sqrt(H1/3 / 2)
+
+
+def _positive(name: str, value) -> float:
+    v = float(value)
+    if not math.isfinite(v) or v <= 0:
+        raise ValueError(f"{name} must be a positive finite number, got {value!r}")
+    return v
+
+
+def _speed(speed_knots) -> float:
+    v = float(speed_knots)
+    if not math.isfinite(v) or v < 0:
+        raise ValueError(f"speed_knots must be a finite number >= 0, got {speed_knots!r}")
+    return v * KNOT
+
+
+def wind_speed_knots(h13: float) -> float:
+    """Wind speed ``V_w = 18.82 sqrt(H1/3 / 2)`` in knots (Appendix A).
+
+    Parameters
+    ----------
+    h13 : float
+        Significant wave height H1/3, m.
+    """
+    return _PM_WIND * math.sqrt(_positive("h13 (significant wave height, m)", h13) / 2.0)
+
+
+def pierson_moskowitz(omega, h13: float):
+    """Pierson-Moskowitz energy ordinate P(omega), m^2 s (Appendix A, as printed).
+
+    ``P(omega) = 0.77898 / omega^5 * exp(-97715.0 / (V_w omega)^4)`` with
+    ``V_w = 18.82 sqrt(H1/3 / 2)`` knots. Its integral over omega is H1/3^2 / 16 (to 0.01%).
+
+    Parameters
+    ----------
+    omega : array_like
+        Wave frequency, rad/s (>= 0; P(0) = 0).
+    h13 : float
+        Significant wave height, m.
+    """
+    vw = wind_speed_knots(h13)
+    w = np.asarray(omega, dtype=float)
+    if np.any(w < 0) or not np.all(np.isfinite(w)):
+        raise ValueError("omega must be finite and >= 0 (rad/s)")
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        p = _PM_A / w**5 * np.exp(-_PM_B / (vw * w) ** 4)
+    return np.where(w > 0, p, 0.0)
+
+
+def encounter_frequency(omega, speed_knots: float, heading_deg: float = 180.0):
+    """Encounter frequency ``omega_e = omega - omega^2 U0 cos(beta) / g``, rad/s (deep water)."""
+    u = _speed(speed_knots)
+    w = np.asarray(omega, dtype=float)
+    return w - w**2 * u * math.cos(math.radians(heading_deg)) / G
+
+
+def wave_frequency(omega_e, speed_knots: float, heading_deg: float = 180.0):
+    """Wave frequency omega whose encounter frequency is ``omega_e`` (inverse of :func:`encounter_frequency`).
+
+    In head and beam-to-head seas (cos beta <= 0) the map is one to one; in following seas it is
+    not, and this function refuses.
+    """
+    u = _speed(speed_knots)
+    we = np.asarray(omega_e, dtype=float)
+    c = -u * math.cos(math.radians(heading_deg)) / G   # omega_e = omega + c omega^2
+    if abs(c) < 1e-15:
+        return we.copy()
+    if c < 0:
+        raise ValueError("wave_frequency is one-to-one only for heading_deg with cos(beta) <= 0 "
+                         "(beam to head seas); following seas have three wave frequencies per encounter frequency")
+    return (np.sqrt(1.0 + 4.0 * c * we) - 1.0) / (2.0 * c)
+
+
+def encounter_spectrum(omega_e, h13: float, speed_knots: float, heading_deg: float = 180.0):
+    """Encounter spectrum ``S_e(omega_e) = P(omega) / |d omega_e / d omega|``, m^2 s.
+
+    The variance in any band is the same in either frequency (energy is conserved by the map).
+    """
+    w = wave_frequency(omega_e, speed_knots, heading_deg)
+    u = _speed(speed_knots)
+    jac = 1.0 - 2.0 * w * u * math.cos(math.radians(heading_deg)) / G
+    return pierson_moskowitz(w, h13) / np.abs(jac)
+
+
+def band_variance(omega_e, d_omega: float, h13: float, speed_knots: float = 0.0, heading_deg: float = 180.0):
+    """Variance of the spectrum over each band ``[omega_e - d/2, omega_e + d/2]``, m^2.
+
+    The band is taken in encounter frequency and mapped to wave frequency, where the printed
+    spectrum is integrated (adaptive quadrature).
+    """
+    _positive("d_omega", d_omega)
+    we = np.atleast_1d(np.asarray(omega_e, dtype=float))
+    lo = wave_frequency(np.maximum(we - d_omega / 2, 0.0), speed_knots, heading_deg)
+    hi = wave_frequency(we + d_omega / 2, speed_knots, heading_deg)
+    return np.array([integrate.quad(pierson_moskowitz, a, b, args=(h13,), epsabs=0, epsrel=1e-10)[0]
+                     for a, b in zip(lo, hi)])
+
+
+def sine_wave_amplitudes(h13: float, omega_e, speed_knots: float, heading_deg: float = 180.0):
+    """Sine-wave amplitudes, m, with the discretisation that reproduces Appendix A.
+
+    ``a_i = 2 sqrt(m0_i)``, ``m0_i`` the variance of the spectrum over the band of width
+    ``d_omega`` (the grid spacing of ``omega_e``) centred on ``omega_e,i`` (:func:`band_variance`):
+    each wave's amplitude is half the significant height ``4 sqrt(m0_i)`` of its band. This gives
+    ``sqrt(2)`` times the textbook amplitude ``sqrt(2 S d_omega)`` (:func:`textbook_amplitudes`).
+    It reproduces the 11 correct printed amplitudes at 0 kn within 0.0015 m and the 15 at 10 kn within
+    0.0025 m (0.2-0.4%, above the print's rounding of 0.0005 m: the report's numerical quadrature is not
+    known); the 12th printed amplitude at 0 kn (0.695 m at 0.8075 rad/s) is a misprint (0.739 m).
+
+    Parameters
+    ----------
+    h13 : float
+        Significant wave height, m.
+    omega_e : array_like
+        Encounter frequencies of the sine waves, rad/s, uniformly spaced (at least two).
+    speed_knots : float
+        Forward speed, knots (0 gives wave frequency = encounter frequency).
+    heading_deg : float
+        Seaway heading beta, degrees (180 = head seas).
+    """
+    we, d = _uniform(omega_e)
+    return 2.0 * np.sqrt(band_variance(we, d, h13, speed_knots, heading_deg))
+
+
+def textbook_amplitudes(h13: float, omega_e, speed_knots: float = 0.0, heading_deg: float = 180.0):
+    """Textbook amplitudes ``sqrt(2 S_e(omega_e) d_omega)``, m, whose sum of a^2/2 is the variance."""
+    we, d = _uniform(omega_e)
+    return np.sqrt(2.0 * encounter_spectrum(we, h13, speed_knots, heading_deg) * d)
+
+
+def _uniform(omega_e):
+    we = np.atleast_1d(np.asarray(omega_e, dtype=float))
+    if we.size < 2:
+        raise ValueError("omega_e needs at least two uniformly spaced frequencies to define the band width")
+    d = np.diff(we)
+    if np.any(d <= 0) or np.ptp(d) > 1e-9 * d.mean():
+        raise ValueError("omega_e must be uniformly spaced and increasing (the band width is the spacing)")
+    return we, float(d.mean())
+
+
+def random_phases(n_waves: int, seed=None, size=None):
+    """Random phases uniform over [0, 2 pi) from a seeded ``numpy.random.Generator`` (report: Omega_i, gamma_i).
+
+    ``size`` adds leading dimensions (e.g. a batch of realisations): the result has shape
+    ``(*size, n_waves)``; realisation ``r`` of a batch does not depend on the batch size.
+    """
+    rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+    shape = (n_waves,) if size is None else (*np.atleast_1d(size), n_waves)
+    return rng.uniform(0.0, 2.0 * math.pi, size=shape)
+
+
+def _phase_arg(t, x, amplitude, omega_e, phase, speed_knots, heading_deg):
+    """Arguments ``omega_e t + k x cos(beta') + gamma`` for each wave: shape (..., n_waves, nt)."""
+    w = wave_frequency(omega_e, speed_knots, heading_deg)
+    k = w**2 / G
+    # For head seas (beta = 180 deg) the wave crest moves towards -x: sin(omega_e t + k x + gamma).
+    kx = -k * math.cos(math.radians(heading_deg)) * x
+    arg = np.asarray(omega_e)[..., :, None] * np.asarray(t)[None, :] + (kx + np.asarray(phase))[..., :, None]
+    return arg, w, k
+
+
+def elevation(t, amplitude, omega_e, phase, x: float = 0.0, speed_knots: float = 0.0, heading_deg: float = 180.0):
+    """Wave elevation ``zeta(t) = sum_i a_i sin(omega_e,i t + k_i x + gamma_i)`` at x in the moving frame, m.
+
+    ``amplitude``, ``omega_e``, ``phase`` broadcast over (..., n_waves); returns (..., nt).
+    """
+    arg, _, _ = _phase_arg(t, x, amplitude, omega_e, phase, speed_knots, heading_deg)
+    return np.sum(np.asarray(amplitude)[..., :, None] * np.sin(arg), axis=-2)
+
+
+def orbital_velocity(t, amplitude, omega_e, phase, x: float = 0.0, z: float = 0.0,
+                     speed_knots: float = 0.0, heading_deg: float = 180.0):
+    """Wave orbital velocity (u_x, u_z) at (x, z) in the moving frame, m/s (deep water, linear waves).
+
+    For a head-sea component ``zeta = a sin(omega_e t + k x + gamma)`` (report-notes):
+    ``u_x = -a omega e^{kz} sin(...)``, ``u_z = +a omega e^{kz} cos(...)`` with the *wave* frequency
+    omega in the magnitude and ``k = omega^2 / g``. Returns two arrays of shape (..., nt).
+    """
+    if z > 0:
+        raise ValueError(f"z must be <= 0 (below the mean free surface), got {z!r}")
+    arg, w, k = _phase_arg(t, x, amplitude, omega_e, phase, speed_knots, heading_deg)
+    mag = (np.asarray(amplitude) * w * np.exp(k * z))[..., :, None]
+    cb = -math.cos(math.radians(heading_deg))   # +1 in head seas: the horizontal velocity along the crest's motion
+    ux = -cb * np.sum(mag * np.sin(arg), axis=-2)
+    uz = np.sum(mag * np.cos(arg), axis=-2)
+    return ux, uz
