@@ -32,7 +32,8 @@ sphinx:
     # configuration twice (a console error in every page).
     extensions: [sphinx_togglebutton, sphinx_copybutton, myst_nb, jupyter_book, sphinx_comments,
                  sphinx_external_toc, sphinx.ext.intersphinx, sphinx_design, sphinx_book_theme]
-    html_static_path: ["book/_vendor"]
+    html_static_path: ["book/_vendor", "book/assets"]
+    html_js_files: ["widget-mathjax-shim.js"]
     mathjax_path: "vendor/mathjax/tex-chtml.js"
     mathjax3_config:
       tex:

@@ -1,3 +1,5 @@
 # Table of contents: one executed notebook per chapter, in the order of the report.
 format: jb-book
-root: book/intro
+root: book/01_introduction
+chapters:
+  - file: book/03_seaway

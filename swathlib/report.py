@@ -105,3 +105,35 @@ def appendix_a(speed_knots) -> xr.Dataset:
         },
     )
     return ds
+
+
+def amplitude_check(speed_knots):
+    """The printed sine-wave amplitudes beside the two discretisations (for the book's table).
+
+    Columns: omega_e (rad/s), printed (m), report_convention ``2 sqrt(m0_band)`` (m), difference (m),
+    textbook ``sqrt(2 S d_omega)`` (m), ratio printed / textbook.
+    """
+    import pandas as pd
+
+    from . import seaway
+
+    table = appendix_a(speed_knots)
+    we = table.omega_e.values
+    ours = seaway.sine_wave_amplitudes(H13_SEA_STATE_6, we, float(speed_knots))
+    book = seaway.textbook_amplitudes(H13_SEA_STATE_6, we, float(speed_knots))
+    return pd.DataFrame({
+        "omega_e (rad/s)": we,
+        "printed (m)": table.amplitude.values,
+        "2 sqrt(m0 band) (m)": ours.round(4),
+        "difference (m)": (table.amplitude.values - ours).round(4),
+        "sqrt(2 S dω) (m)": book.round(4),
+        "printed / textbook": (table.amplitude.values / book).round(3),
+    }).set_index("omega_e (rad/s)")
+
+
+def errata_table(speed_knots=None):
+    """The errata of Appendix A as a pandas DataFrame (all speeds, or one)."""
+    import pandas as pd
+
+    rows = [e for e in errata() if speed_knots is None or e["speed_knots"] == float(speed_knots)]
+    return pd.DataFrame(rows)[["speed_knots", "component", "list", "field", "printed", "corrected", "evidence"]]

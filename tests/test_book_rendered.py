@@ -99,15 +99,37 @@ def test_page_loads_cleanly(server, browser, doc):
         page.close()
 
 
-def test_sidebar_lists_every_chapter(server, browser):
-    page, problems = open_page(browser, f"{server}/index.html")
+SLIDER_FIGURES = """() => [...document.querySelectorAll('.widget-vbox')]
+    .filter(v => v.querySelector(':scope > .widget-slider'))
+    .map(v => { const img = v.querySelector(':scope > .widget-box img'); return img ? img.src : null; })"""
+
+
+@pytest.mark.parametrize("doc", chapters())
+def test_every_slider_changes_its_figure(server, browser, doc):
+    page, problems = open_page(browser, f"{server}/{doc}.html")
     try:
-        hrefs = page.eval_on_selector_all("nav.bd-links a, .bd-sidebar-primary a.reference",
-                                          "els => els.map(e => e.getAttribute('href'))")
-        listed = {re.sub(r"^(\.\./)+|#.*$", "", h).removesuffix(".html") for h in hrefs}
-        listed = {h if h.startswith("book/") else f"book/{h}" for h in listed if h}
-        missing = [d for d in chapters() if d not in listed and d != chapters()[0]]
-        assert missing == []
+        before = page.evaluate(SLIDER_FIGURES)
+        handles = page.locator(".widget-vbox > .widget-slider .noUi-handle")
+        assert handles.count() == len(before)
+        for i in range(handles.count()):
+            handles.nth(i).scroll_into_view_if_needed()
+            handles.nth(i).focus()
+            page.keyboard.press("ArrowRight")
+            page.wait_for_timeout(300)     # key presses in quick succession can trip the widget bundle
+            after = page.evaluate(SLIDER_FIGURES)
+            assert after[i] and after[i] != before[i], f"slider {i + 1} did not change its figure"
+        assert problems == []
+    finally:
+        page.close()
+
+
+def test_sidebar_lists_every_chapter(server, browser):
+    docs = chapters()
+    page, _ = open_page(browser, f"{server}/{docs[0]}.html")
+    try:
+        hrefs = page.eval_on_selector_all(".bd-sidebar-primary a", "els => els.map(e => e.href)")
+        listed = {re.sub(r"(\.html)?(#.*)?$", "", h.removeprefix(server + "/")) for h in hrefs}
+        assert [d for d in docs if d not in listed] == []
     finally:
         page.close()
 
