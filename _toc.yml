@@ -3,3 +3,4 @@ format: jb-book
 root: book/01_introduction
 chapters:
   - file: book/03_seaway
+  - file: book/06_controller
