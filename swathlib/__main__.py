@@ -30,8 +30,10 @@ def _cmd_run(args):
 
 def _cmd_bench(args):
     from . import bench
-    result = bench.run(args)
-    print(json.dumps(result) if args.json else bench.format_result(result))
+    if args.repeat < 1:
+        raise UserError(f"--repeat must be at least 1, got {args.repeat}")
+    result = bench.nfd_benchmark(repeats=args.repeat)
+    print(json.dumps(result, default=str) if args.json else bench.format_nfd_benchmark(result))
 
 
 def _parser() -> argparse.ArgumentParser:

@@ -1,0 +1,155 @@
+"""Benchmarks of the NFD solver: iterations and wall time of each method to a tolerance.
+
+:func:`oscillator_problem` builds the 1-DOF test systems shared by the benchmark and the tests
+(quadratic damping, Duffing, and a SWATH-like multi-tone case with a strong linear "lift"
+damping and quadratic cross-flow drag); :func:`nfd_benchmark` times every method on them, or
+on any problem given as a dict of :func:`swathlib.nfd.solve` arguments.
+"""
+from __future__ import annotations
+
+import statistics
+import time
+
+import numpy as np
+
+from . import nfd
+
+__all__ = ["oscillator_problem", "nfd_benchmark", "format_nfd_benchmark", "OSCILLATORS"]
+
+#: The 1-DOF systems m x'' + c x' + k x = F(t) + f(x, x') of :func:`oscillator_problem`.
+OSCILLATORS = {
+    # m x'' + c x' + c2 x'|x'| + k x = F cos(w t): plain loop gain about 2.5
+    "quadratic_damping": dict(m=1.0, c=0.05, k=1.0, c2=0.4, k3=0.0, b=0.0, amplitude=0.5,
+                              omega_f=0.9, n_time=64),
+    # m x'' + c x' + k x + k3 x^3 = F cos(w t), hardening, below resonance (one steady
+    # state); plain loop gain about 1.6
+    "duffing": dict(m=1.0, c=0.2, k=1.0, c2=0.0, k3=1.0, b=0.0, amplitude=0.8, omega_f=0.6,
+                    n_time=64),
+    # 15 random-phase tones; linear "lift" damping b = 7 c plus quadratic drag: gain about 7,
+    # like the fins and hulls of the SWATH at 10 kn (about 8 with the drag)
+    "lift_and_drag": dict(m=1.0, c=0.05, k=1.0, c2=0.3, k3=0.0, b=0.35, amplitude=0.03,
+                          omega_f=0.1, n_time=512, n_tones=15, first_bin=5, seed=1),
+}
+
+
+def oscillator_problem(kind="quadratic_damping", **changes):
+    """The arguments of :func:`swathlib.nfd.solve` for a 1-DOF oscillator.
+
+    ``m x'' + c x' + k x = F_ext(t) - b x' - c2 x'|x'| - k3 x^3``: the linear part goes into
+    ``H = 1 / (k - m w^2 + i c w)`` (numpy sign), the rest is the force. The input is one
+    tone ``amplitude cos(omega_f t)`` at bin 1, or ``n_tones`` random-phase tones of
+    amplitude ``amplitude`` on bins ``first_bin ..`` of spacing ``omega_f``.
+
+    Returns
+    -------
+    dict with ``omega, H, f_ext, force`` (pass as ``nfd.solve(**p)``) and ``params``.
+    """
+    p = {**OSCILLATORS[kind], **changes}
+    n = p["n_time"] // 2 + 1
+    omega = np.arange(n) * p["omega_f"]
+    H = (1.0 / (p["k"] - p["m"] * omega ** 2 + 1j * p["c"] * omega))[:, None, None]
+    f_ext = np.zeros((n, 1), dtype=complex)
+    if p.get("n_tones"):
+        rng = np.random.default_rng(p["seed"])
+        bins = p["first_bin"] + np.arange(p["n_tones"])
+        f_ext[bins, 0] = p["amplitude"] * np.exp(2j * np.pi * rng.random(p["n_tones"]))
+    else:
+        f_ext[1, 0] = p["amplitude"]
+    b, c2, k3 = p["b"], p["c2"], p["k3"]
+
+    def force(t, x, v):
+        return -b * v - c2 * v * np.abs(v) - k3 * x ** 3
+
+    return {"omega": omega, "H": H, "f_ext": f_ext, "force": force, "params": p}
+
+
+def _time_method(problem, method, tol, repeats):
+    """Median wall time of ``repeats`` solves, with iterations and force calls."""
+    args = {k: problem[k] for k in ("omega", "H", "f_ext", "force")}
+    extra = {k: problem[k] for k in ("G",) if k in problem}
+    out = {"method": method, "converged": False, "iterations": None, "force_calls": None,
+           "seconds_median": None, "error": None}
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        try:
+            res = nfd.solve(**args, **extra, method=method, tol=tol)
+        except nfd.ConvergenceError as err:
+            out.update(error=str(err), iterations=err.iteration, residual=err.residual)
+            return out
+        times.append(time.perf_counter() - start)
+    out.update(converged=True, iterations=res.iterations, force_calls=res.n_force_calls,
+               residual=float(res.residuals[-1]), seconds_median=statistics.median(times),
+               seconds_all=times, X=res.X)
+    return out
+
+
+def nfd_benchmark(problems=None, methods=nfd.METHODS, tol=1e-8, repeats=7):
+    """Iterations and median wall time to ``tol`` of each NFD method on each problem.
+
+    Parameters
+    ----------
+    problems : dict name -> dict of solve arguments (``omega, H, f_ext, force``, optional
+        ``G``), optional. Default: the three :data:`OSCILLATORS`.
+    methods : sequence of method names
+    tol : float
+    repeats : int
+        Wall time is the median of this many solves (after one warm-up).
+
+    Returns
+    -------
+    dict: ``{"tol", "repeats", "cases": {name: {"loop_gain_plain", "methods": {method:
+    {"converged", "iterations", "force_calls", "seconds_median", "residual", "error",
+    "max_rel_diff"}}, "fastest"}}}``; ``loop_gain_plain`` is :func:`swathlib.nfd.loop_gain`
+    of ``H`` and the tangent linearization at the solution, ``max_rel_diff`` the largest
+    per-DOF relative difference to the first converged method.
+    """
+    if problems is None:
+        problems = {k: oscillator_problem(k) for k in OSCILLATORS}
+    cases = {}
+    for name, prob in problems.items():
+        _time_method(prob, nfd.DEFAULT_METHOD, tol, 1)  # warm-up (caches, first calls)
+        rows = {m: _time_method(prob, m, tol, repeats) for m in methods}
+        cases[name] = _summarise(prob, rows)
+    return {"tol": tol, "repeats": repeats, "cases": cases}
+
+
+def _summarise(prob, rows):
+    """Loop gain, agreement between methods and the fastest converged method."""
+    ok = [r for r in rows.values() if r["converged"]]
+    summary = {"loop_gain_plain": None, "methods": rows, "fastest": None}
+    if not ok:
+        return summary
+    ref = ok[0]["X"]
+    G = nfd.tangent_linearization(prob["omega"], prob["force"], ref)
+    summary["loop_gain_plain"] = nfd.loop_gain(prob["H"], G)
+    for r in ok:
+        X = r.pop("X")
+        r["max_rel_diff"] = float(np.max(np.linalg.norm(X - ref, axis=-2)
+                                         / np.linalg.norm(ref, axis=-2)))
+    summary["fastest"] = min(ok, key=lambda r: r["seconds_median"])["method"]
+    return summary
+
+
+def format_nfd_benchmark(result):
+    """A plain-text table of :func:`nfd_benchmark`'s result."""
+    lines = [f"NFD methods to tol = {result['tol']:g} (median of {result['repeats']} runs)",
+             f"{'case':<18} {'method':<14} {'iter':>5} {'calls':>6} {'ms':>8}  note"]
+    for name, case in result["cases"].items():
+        gain = case["loop_gain_plain"]
+        for m, r in case["methods"].items():
+            if r["converged"]:
+                note = f"max rel diff {r['max_rel_diff']:.1e}"
+                ms = f"{1e3 * r['seconds_median']:8.2f}"
+                lines.append(f"{name:<18} {m:<14} {r['iterations']:>5} {r['force_calls']:>6} "
+                             f"{ms}  {note}")
+            else:
+                lines.append(f"{name:<18} {m:<14} {'-':>5} {'-':>6} {'-':>8}  "
+                             f"ConvergenceError at iteration {r['iterations']}")
+        lines.append(f"{name:<18} loop gain of the plain map at the solution: "
+                     f"{gain if gain is None else round(gain, 2)}; fastest: {case['fastest']}")
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    print(format_nfd_benchmark(nfd_benchmark()))
