@@ -212,3 +212,52 @@ def tustin_step_response(taus=(0.3, 1.0), sample_time: float = 0.1, duration: fl
     ax1.legend(fontsize=7)
     ax2.legend(fontsize=7)
     return fig
+
+
+def fig1_velocity_vectors():
+    """Figure 1 (lost in the OCR), redrawn: the velocities that set the viscous lift and drag.
+
+    Left, a hull section M seen from the side: the water's velocity relative to the section has an
+    axial part V1 (about -U0: the water streams aft) and a normal part V2 (up positive: water moving up
+    past the hull, from heave, pitch rate and the waves' orbital velocity); the angle of attack is
+    alpha = atan2(V2, -V1) and lift and drag act along the normal. Right, a fin R with its deflection
+    delta (trailing edge up positive), which reduces the fin's angle of attack to alpha - delta.
+    """
+    from matplotlib.patches import Ellipse, Polygon
+
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 3.8), layout="constrained")
+    arrow = dict(arrowstyle="-|>", lw=1.6)
+    # hull section
+    ax1.add_patch(Ellipse((0, 0), 3.2, 0.9, fc="#cfd8e3", ec="0.3"))
+    ax1.axhline(0, color="0.6", lw=0.6, ls="--")
+    ax1.annotate("", xy=(-1.9, 0.0), xytext=(0.1, 0.0), arrowprops=dict(color="C0", **arrow))
+    ax1.text(-1.0, -0.25, r"$V_1 \approx -U_0$", color="C0", ha="center", va="top")
+    ax1.annotate("", xy=(0.1, 0.9), xytext=(0.1, 0.0), arrowprops=dict(color="C1", **arrow))
+    ax1.text(0.2, 0.45, r"$V_2$", color="C1")
+    ax1.annotate("", xy=(-1.9, 0.9), xytext=(0.1, 0.0), arrowprops=dict(color="C3", **arrow))
+    ax1.text(-1.4, 0.75, r"$V_{BM}$", color="C3")
+    ax1.text(-0.5, 0.12, r"$\alpha_{BM}$", fontsize=11)
+    ax1.annotate("", xy=(1.3, 1.3), xytext=(1.3, 0.3), arrowprops=dict(color="k", **arrow))
+    ax1.text(1.4, 0.8, r"$L_{BM} + D_{BM}$" + "\n(along the normal)", fontsize=9, va="center")
+    ax1.text(1.7, -0.55, "bow →", fontsize=9)
+    ax1.set_title("hull section M (side view): eqs 16-21", fontsize=10)
+    ax1.set(xlim=(-2.4, 3.0), ylim=(-0.9, 1.5), aspect="equal")
+    ax1.axis("off")
+    # fin
+    chord = np.array([[-1.0, 0.0], [1.0, 0.0]])
+    d = np.radians(-12)   # trailing edge (aft, -x) up
+    rot = np.array([[np.cos(d), -np.sin(d)], [np.sin(d), np.cos(d)]])
+    foil = np.array([[1.0, 0], [0.3, 0.12], [-0.6, 0.08], [-1.0, 0], [-0.6, -0.08], [0.3, -0.12]])
+    ax2.add_patch(Polygon(foil @ rot.T, fc="#e2efda", ec="0.3"))  # leading edge at +x, trailing edge up
+    ax2.plot(*(chord @ rot.T).T, color="0.4", lw=0.6, ls=":")
+    ax2.axhline(0, color="0.6", lw=0.6, ls="--")
+    ax2.text(-1.25, 0.28, r"$\delta$ (trailing edge up)", fontsize=9)
+    ax2.annotate("", xy=(-2.2, 0.7), xytext=(0.0, 0.0), arrowprops=dict(color="C3", **arrow))
+    ax2.text(-1.9, 0.75, r"$V_{FR}$: $V_3 \approx -U_0$, $V_4$", color="C3")
+    ax2.annotate("", xy=(0.9, -0.8), xytext=(0.9, 0.2), arrowprops=dict(color="k", **arrow))
+    ax2.text(1.0, -0.35, r"$L_{FR}$ for $\delta > 0$" + "\n(downward)", fontsize=9)
+    ax2.set_title(r"fin R: eqs 22-27, angle of attack $\alpha_{FR} - \delta$", fontsize=10)
+    ax2.set(xlim=(-2.6, 2.2), ylim=(-1.0, 1.2), aspect="equal")
+    ax2.axis("off")
+    fig.suptitle("Figure 1: velocity vectors involved in computing viscous lift and drag (redrawn)", fontsize=11)
+    return fig
