@@ -261,3 +261,47 @@ def fig1_velocity_vectors():
     ax2.axis("off")
     fig.suptitle("Figure 1: velocity vectors involved in computing viscous lift and drag (redrawn)", fontsize=11)
     return fig
+
+
+def fig3_nfd_flowchart():
+    """Figure 3 (lost in the OCR), redrawn from the text: the nonlinear frequency-domain simulation.
+
+    Blocks I-XIII as the text names them; the formulas in blocks V, VI, XII and XIII are this
+    project's reconstruction (:func:`swathlib.nfd._solve_report`), marked as such.
+    """
+    fig, ax = plt.subplots(figsize=(10, 8.6), layout="constrained")
+    col_a, col_b = 2.2, 7.3
+    steps = [
+        (col_a, 9.3, "initialization (not shown): sine waves, wave forces $F_{EXT}(\\omega)$,\n"
+                     "orbital velocities; $X(t) = 0$, $F_{OLD} = 0$, $X_0 = 0$", "#f2f2f2"),
+        (col_a, 8.1, "I  nonlinear forces and moments $F_{NL}(t)$ over one cycle\n"
+                     "of the lowest non-zero frequency (lift, drag, controller)", "#fde9d9"),
+        (col_a, 7.0, "II  FFT:  $F_{NL}(t) \\rightarrow F_{NL}(\\omega)$", "#dbe9f6"),
+        (col_a, 6.0, "III  $F(\\omega) = F_{EXT}(\\omega) + F_{NL}(\\omega)$", "#dbe9f6"),
+        (col_a, 4.8, "V  (i = 0) initialize $[\\alpha], [\\beta], [G]$; save $F_0 = F$\n"
+                     "reconstructed: $G$ = force sensitivity at $X_0$,\n$\\alpha = (I - GH)^{-1}$, $\\beta = I - \\alpha$", "#e2efda"),
+        (col_a, 3.5, "VI  $F'(\\omega) = [\\alpha] F + [\\beta] F_{OLD}$ (reconstructed)", "#e2efda"),
+        (col_a, 2.5, "VII  $X(\\omega) = [H(\\omega)]\\, F'(\\omega)$", "#dbe9f6"),
+        (col_a, 1.4, "VIII  convergence criteria $\\epsilon(\\omega)$ met?", "#fff2cc"),
+        (col_b, 1.4, "IX  $F_{OLD} = F'$", "#dbe9f6"),
+        (col_b, 2.6, "X  FFT$^{-1}$:  $X(\\omega), j\\omega X(\\omega) \\rightarrow X(t), \\dot X(t)$", "#dbe9f6"),
+        (col_b, 3.9, "XI  i = $i_{MAX}$?  then k = k + 1, i = 0,\n$X_0$ = latest $X$ (restart)", "#fff2cc"),
+        (col_b, 5.4, "XII-XIII  (i = 0, k > 0) update $G$ at $X_0$,\n$[\\alpha], [\\beta]$ (reconstructed)", "#e2efda"),
+    ]
+    for x, y, text, color in steps:
+        _box(ax, (x, y), text, w=4.3, h=0.85, color=color)
+    for (x0, y0, *_), (x1, y1, *_) in zip(steps[:8], steps[1:8]):
+        _arrow(ax, (x0, y0 - 0.43), (x1, y1 + 0.43))
+    _arrow(ax, (col_a, 1.4 - 0.43), (col_a, 0.35), "yes: stop")
+    _arrow(ax, (col_a + 2.15, 1.4), (col_b - 2.15, 1.4), "no")
+    _arrow(ax, (col_b, 1.4 + 0.43), (col_b, 2.6 - 0.43))
+    _arrow(ax, (col_b, 2.6 + 0.43), (col_b, 3.9 - 0.43))
+    _arrow(ax, (col_b, 3.9 + 0.43), (col_b, 5.4 - 0.43), "i = 0")
+    _arrow(ax, (col_b, 5.4 + 0.43), (col_a + 2.15, 8.1), "to block I (next i)")
+    ax.text(col_b, 0.55, "inner loop over i, outer loop over k\n(the restart 'was found to speed up convergence significantly')",
+            ha="center", fontsize=8.5, color="0.3")
+    ax.set(xlim=(-0.1, 9.6), ylim=(0.1, 9.9))
+    ax.axis("off")
+    ax.set_title("Figure 3: flowchart for the nonlinear frequency domain simulation (redrawn; green: reconstructed)",
+                 fontsize=10)
+    return fig
