@@ -9,9 +9,10 @@ import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 
-from . import report, seaway
+from . import report, seaway, timedomain
 
-__all__ = ["fig14_spectra", "sine_wave_approximation", "encounter_mapping", "save_figure", "readme_figure"]
+__all__ = ["fig14_spectra", "sine_wave_approximation", "encounter_mapping", "save_figure", "readme_figure",
+           "plot_radiation_fit", "plot_radiation_kernel"]
 
 
 def fig14_spectra(h13: float = report.H13_SEA_STATE_6, ax=None):
@@ -304,4 +305,69 @@ def fig3_nfd_flowchart():
     ax.axis("off")
     ax.set_title("Figure 3: flowchart for the nonlinear frequency domain simulation (redrawn; green: reconstructed)",
                  fontsize=10)
+    return fig
+
+
+_LABELS = {(0, 0): "33", (0, 1): "35", (1, 0): "53", (1, 1): "55"}
+
+
+def plot_radiation_fit(coeffs, kernel=None, entries=((0, 0), (1, 1)), omega_max=3.0):
+    """A(omega) and B(omega) of the frequency-domain model and of the time domain's FIR kernel.
+
+    Markers: the coefficients on the FFT bins (eqs 1-2); line: what the kernel realises,
+    ``A_inf + Im K(omega) / omega`` and ``Re K(omega)`` with ``K(omega) = h sum_j K_j e^{-i omega j h}``
+    evaluated between the bins too (it passes through every marker to round-off). The title gives the
+    largest relative difference on the bins.
+    """
+    k = timedomain.radiation_kernel(coeffs) if kernel is None else kernel
+    fig, axes = plt.subplots(2, len(entries), figsize=(4.2 * len(entries), 6), layout="constrained",
+                             squeeze=False)
+    on = coeffs.omega <= omega_max
+    dense = np.linspace(coeffs.omega[1], coeffs.omega[on][-1], 1200)
+    a_fir, b_fir = k.added_mass_and_damping(dense)
+    a_bin, b_bin = k.added_mass_and_damping(coeffs.omega)
+    for col, (i, j) in enumerate(entries):
+        for row, (fd, fir, fir_bin, name) in enumerate(((coeffs.added_mass, a_fir, a_bin, "A"),
+                                                        (coeffs.damping, b_fir, b_bin, "B"))):
+            ax = axes[row, col]
+            ax.plot(coeffs.omega[on][1:], fd[on][1:, i, j], "o", ms=3, label="on the FFT bins")
+            ax.plot(dense, fir[:, i, j], "-", lw=1, label="FIR kernel")
+            err = np.abs(fir_bin[1:, i, j] - fd[1:, i, j]).max() / max(np.abs(fd[1:, i, j]).max(), 1e-300)
+            ax.set_title(f"{name}{_LABELS.get((i, j), f'{i}{j}')}: max rel. diff on bins {err:.1e}", fontsize=9)
+            ax.set_xlabel("encounter frequency ω (rad/s)")
+            if row == 0:
+                ax.axhline(k.added_mass_inf[i, j], color="0.5", ls=":", lw=1, label="A∞")
+        axes[0, col].legend(fontsize=7)
+    return fig
+
+
+def plot_radiation_kernel(kernels: dict, entry=(0, 0), t_max=60.0):
+    """K(t) of one or more kernels (e.g. ``{'0 kn': k0, '10 kn': k10}``) and their decay over a period.
+
+    Left: K(t) over the first ``t_max`` seconds with the classical retardation function
+    ``(2/pi) int B cos(omega t) d omega`` (dashed). Right: ``|K(t)| / max|K|`` on a log scale over the
+    whole period; a causal kernel falls to round-off, a non-causal one (forward-speed coefficients
+    that break the Kramers-Kronig relations) keeps energy near the end of the period (negative lags
+    wrapped round); the legend gives that share of the energy (:meth:`RadiationKernel.anticausal_fraction`).
+    Even a causal kernel rings near t = 0 and just before t = T: K jumps from 0 to K(0+) at t = 0,
+    and a kernel band-limited to the Nyquist frequency resolves the jump by Gibbs ringing on both
+    sides of it (about 1e-4 of the energy on the scenario grid); the non-causal part is what lies
+    above that floor.
+    """
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 3.8), layout="constrained")
+    i, j = entry
+    for name, k in kernels.items():
+        sel = k.t <= t_max
+        line, = left.plot(k.t[sel], k.K[sel, i, j], lw=1.2, label=f"{name}: FIR kernel")
+        left.plot(k.t[sel], k.classical(k.t[sel])[:, i, j], "--", color=line.get_color(), lw=1,
+                  label=f"{name}: (2/π)∫B cos ωt dω")
+        mag = np.abs(k.K[:, i, j]) / max(np.abs(k.K[:, i, j]).max(), 1e-300)
+        right.semilogy(k.t, np.maximum(mag, 1e-16), lw=0.8, color=line.get_color(),
+                       label=f"{name}: {100 * k.anticausal_fraction()[i, j]:.2g} % of energy after T/2")
+    label = _LABELS.get(entry, f"{i}{j}")
+    left.set(xlabel="lag t (s)", ylabel=f"K{label}(t)", title=f"radiation kernel K{label}")
+    right.axvline(0.5 * k.t[-1], color="0.5", ls=":", lw=1)
+    right.set(xlabel="lag t (s), one period", ylabel="|K| / max |K|", title="decay over the period")
+    left.legend(fontsize=7)
+    right.legend(fontsize=7)
     return fig

@@ -1,0 +1,328 @@
+"""Equivalent linearization of the viscous lift and drag: the report's linear program (its ref. 3).
+
+Design note
+-----------
+The report compares its NFD solution with "the Mono-Hull or Twin-Hull Ship Motion Predictions
+Computer Program" (McCreight and Lee, the report's ref. 3), which "treats the nonlinearities via
+equivalent linearization" (Presentation of Results) and "will not accommodate active
+controllers". The report's section on frequency-independent nonlinearities says what that
+linearization assumes: "the output associated with any single frequency input can be approximated
+by a sinusoid of the same frequency" whose amplitude is "adjusted to a best least squares fit to
+the nonlinear response" -- the describing function, applied one wave frequency at a time, which
+the report argues is inappropriate for a seaway made of a sum of sines.
+
+Every viscous term of :mod:`swathlib.forces` (eqs 16-27) acts on one element along its normal,
+with the small-angle normal relative velocity (eqs 19, 25 to first order in the motion)
+
+    V_e = -(Z0' - x_e theta') - U0 theta + zeta_Z'(x_e, z_e, t),
+
+and is replaced by ``c_e V_e`` (N per m/s, force up, pitch moment ``-x_e c_e V_e``). The linear
+pieces are already linear at forward speed: the hull lift ``1/2 rho A a0 V_e |V_1|`` and the fin
+lift ``1/2 rho A C_La V_e |V|`` become ``1/2 rho A C_La U0 V_e`` (the product of the axial orbital
+velocity with V_e has no component at the fundamental). The cross-flow drag
+``1/2 rho A C_D V_e |V_e|`` (eqs 17, 23) and, at U0 = 0, the hull lift (``|V_1| ~ |zeta_X'|``) need
+a coefficient:
+
+* ``method='describing_function'`` (the report's ref. 3, used for the report's comparison): at
+  each frequency bin, from the amplitude of the relative velocity *at that frequency alone*,
+  ``c = 1/2 rho A C_D 8/(3 pi) |V_e(omega_k)|`` (Lorentz's energy-equivalent rule; the hull lift at
+  0 kn gets ``1/2 rho A a0 (2/pi) |zeta_X'(omega_k)|``, the mean of ``|V_1|``); iterated until the
+  amplitudes and the coefficients agree;
+* ``method='stochastic'`` (Gaussian or statistical linearization, as in NREL's RAFT): one
+  coefficient for all frequencies from the standard deviation of the relative velocity over the
+  whole seaway, ``c = 1/2 rho A C_D sqrt(8/pi) sigma_e`` (hull lift at 0 kn ``sqrt(2/pi) sigma``).
+
+The scenarios use the describing function for the report's comparison: it is what the report
+describes and criticises, and it gives each frequency a damping set by its own small velocity
+amplitude only, hence too little damping for a sum of sines -- the discrepancy the report
+measures (11 % at heave resonance at 10 kn, 35 % at 0 kn, where the drag is the main damping).
+The stochastic rule is the modern, statistically consistent alternative, shown beside it.
+
+The per-term machinery (:class:`QuadraticTerms`, :func:`solve_terms`) is general: any number of
+DOFs, any terms ``g c (a . x' + b . x + w)``; :func:`solve` builds the terms of the SWATH's
+elements. Output is on the FFT grid, in the dataset layout of the NFD result.
+
+References
+----------
+.. [1] DTNSRDC, "A Nonlinear Frequency Domain Simulation for SWATH Craft" (the report): sections
+   "Frequency independent nonlinearities" and "Presentation of Results"; its ref. 3 (McCreight and
+   Lee, DTNSRDC SPD-676-02, 1972) and ref. 1 (Lee, DTNSRDC 76-0046, 1976).
+.. [2] A. Gelb and W. E. Vander Velde, "Multiple-input describing functions and nonlinear system
+   design", McGraw-Hill (1968): the describing function 8/(3 pi) of v|v|, and the Gaussian
+   input sqrt(8/pi) sigma.
+.. [3] M. Hall et al., "RAFT: Response Amplitudes of Floating Turbines", NREL (2021): the
+   statistical linearization of Morison drag, ``sqrt(8/pi) sigma_v``.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import forces, spectral
+from .constants import RHO
+from .linear import Coefficients, receptance
+
+__all__ = ["QuadraticTerms", "solve_terms", "solve", "solve_model", "element_terms",
+           "orbital_velocity_spectrum", "EqlinResult", "ControllerNotSupported", "METHODS"]
+
+METHODS = ("describing_function", "stochastic")
+_DF = 8.0 / (3.0 * np.pi)          # fundamental of v|v| for v = V sin: (8 / 3 pi) V  [2]
+_GAUSS = np.sqrt(8.0 / np.pi)      # E[v^2 |v|] / E[v^2] for Gaussian v: sqrt(8/pi) sigma  [2, 3]
+
+
+class ControllerNotSupported(ValueError):
+    """Equivalent linearization cannot take the fin controller (as in the report)."""
+
+
+@dataclass(frozen=True)
+class QuadraticTerms:
+    """Terms ``f = g c V`` with ``V = a . x' + b . x + w`` and ``c = linear + quadratic * amp(V)``.
+
+    Parameters
+    ----------
+    a, b : (m, d) real
+        Velocity of term e per unit DOF velocity and per unit DOF displacement.
+    g : (m, d) real
+        Generalized force of term e per unit of its force.
+    w : (n, m) complex
+        The motion-independent part of V_e on the bins (wave orbital velocities).
+    linear : (n, m) or (m,) real
+        Coefficient of the terms that are linear already (or linearized independently of V).
+    quadratic : (m,) real
+        k_e of a term ``k_e V |V|`` (the cross-flow drag, eqs 17, 23).
+    """
+
+    a: np.ndarray
+    b: np.ndarray
+    g: np.ndarray
+    w: np.ndarray
+    linear: np.ndarray
+    quadratic: np.ndarray
+
+    def velocity(self, omega, X):
+        """V_e on the bins for the motion X (n, d): (n, m) complex."""
+        return (1j * omega[:, None] * X) @ self.a.T + X @ self.b.T + self.w
+
+    def coefficients(self, V, method):
+        """c_e per bin (n, m) from the relative velocities V (n, m)."""
+        if method == "describing_function":
+            amp = _DF * np.abs(V)
+        else:
+            sigma = np.sqrt(0.5 * np.sum(np.abs(V[1:]) ** 2, axis=0))   # bin 0 carries no variance
+            amp = np.broadcast_to(_GAUSS * sigma, V.shape)
+        return self.linear + self.quadratic * amp
+
+    def force_matrices(self, omega, c):
+        """G (n, d, d) with ``F = G X + F_w`` and F_w (n, d), for the coefficients c (n, m)."""
+        per_x = 1j * omega[:, None, None] * self.a[None] + self.b[None]      # dV/dX, (n, m, d)
+        G = np.einsum("km,mi,kmj->kij", c, self.g, per_x)
+        F_w = np.einsum("km,mi,km->ki", c, self.g, self.w)
+        return G, F_w
+
+
+def _check_method(method):
+    if method not in METHODS:
+        raise ValueError(f"unknown equivalent-linearization method {method!r}; choose one of {METHODS}")
+
+
+def solve_terms(omega, H, f_ext, terms: QuadraticTerms, *, method="describing_function",
+                tol=1e-10, max_iter=500, relaxation=0.5):
+    """Equivalent linear steady state ``X = H (F_EXT + G(c) X + F_w(c))``, c consistent with X.
+
+    Parameters
+    ----------
+    omega : (n,) bins, rad/s.  H : (n, d, d) receptance (numpy sign).  f_ext : (n, d) complex.
+    terms : QuadraticTerms
+    method : 'describing_function' or 'stochastic' (see the module note).
+    tol : float
+        Stop when the change of X between iterations, per DOF ``||dX_j|| / ||X_j||`` (2-norm over
+        the bins), is below tol.
+    relaxation : float
+        Under-relaxation of the coefficients, ``c <- c + r (c(X) - c)``.
+
+    Returns
+    -------
+    X (n, d), c (n, m), history (the change at each iteration).
+    """
+    _check_method(method)
+    omega, H = np.asarray(omega, float), np.asarray(H, complex)
+    f_ext = np.asarray(f_ext, complex)
+    eye = np.eye(H.shape[-1])
+    X = np.einsum("kij,kj->ki", H, f_ext)
+    c = terms.coefficients(terms.velocity(omega, X), method)
+    history = []
+    for _ in range(int(max_iter)):
+        G, F_w = terms.force_matrices(omega, c)
+        X_new = np.linalg.solve(eye - H @ G, np.einsum("kij,kj->ki", H, f_ext + F_w)[..., None])[..., 0]
+        change = np.linalg.norm(X_new - X, axis=0) / np.maximum(np.linalg.norm(X_new, axis=0), 1e-300)
+        history.append(float(change.max()))
+        X = X_new
+        if history[-1] < tol:
+            return X, c, np.asarray(history)
+        c = c + relaxation * (terms.coefficients(terms.velocity(omega, X), method) - c)
+    raise RuntimeError(f"equivalent linearization ({method}) did not converge to tol={tol:g} in "
+                       f"{max_iter} iterations (last change {history[-1]:.3e})")
+
+
+# ---------------------------------------------------------------------------------------------
+# the SWATH's elements as terms
+# ---------------------------------------------------------------------------------------------
+
+def orbital_velocity_spectrum(waves: forces.Waves, elements: forces.Elements, grid: spectral.FrequencyGrid):
+    """Wave orbital velocities at every element on the FFT bins, (u_x, u_z) each (n_bins, n_el) complex.
+
+    A head-sea component ``zeta = a sin(omega_e t + k x + gamma)`` has (report-notes, as in
+    :mod:`swathlib.forces`) ``zeta_Z' = a omega e^{kz} cos(omega_e t + k x + gamma)`` and
+    ``zeta_X' = -a omega e^{kz} sin(...)``: in numpy's convention the complex amplitudes at the bin
+    of omega_e are ``U_Z = a omega e^{kz} e^{i (k x + gamma)}`` and ``U_X = i U_Z``. Components on
+    one bin add up.
+    """
+    phase = np.asarray(waves.phase, dtype=float)
+    if phase.ndim != 1:
+        raise ValueError("one sea realisation is needed: waves.phase must be 1-D")
+    k = grid.bin_index(waves.omega_e)
+    amp = (waves.amplitude * waves.omega)[:, None] * np.exp(waves.k[:, None] * elements.z[None, :])
+    amp = amp * np.exp(1j * (waves.k[:, None] * elements.x[None, :] + phase[:, None]))
+    uz = np.zeros((grid.n_bins, len(elements)), complex)
+    np.add.at(uz, k, amp)
+    return 1j * uz, uz
+
+
+def element_terms(elements: forces.Elements, waves, speed: float, grid: spectral.FrequencyGrid, *,
+                  method="describing_function", zero_speed_fins="drag", rho=RHO) -> QuadraticTerms:
+    """The viscous lift and drag of every element (eqs 16-27) as :class:`QuadraticTerms`.
+
+    ``V_e = -Z0' + x_e theta' - U0 theta + zeta_Z'`` (eqs 19, 25 to first order), force up
+    ``c_e V_e``, pitch moment ``-x_e c_e V_e``. Linear coefficients: the lift
+    ``1/2 rho A C_La U0`` at U0 > 0 (C_La = a0 for a hull section, as in
+    :func:`swathlib.forces.small_angle_damping`); at U0 = 0 the fin lift is off (the fins "are not
+    force effectors") and the hull lift ``1/2 rho A a0 V_e |V_1|`` gets the mean of
+    ``|V_1| ~ |zeta_X'|``: ``(2/pi) |U_X(omega_k)|`` per bin (describing function) or
+    ``sqrt(2/pi) sigma_X`` (stochastic); the part of ``V_e |zeta_X'|`` at the fundamental that
+    depends on the relative phase of V_e and zeta_X' is not representable by a real coefficient
+    and is left out. Quadratic: the drag ``1/2 rho A C_D`` (fins dropped at 0 kn if
+    ``zero_speed_fins='off'``).
+    """
+    _check_method(method)
+    speed = float(speed)
+    el, q = elements, 0.5 * rho * elements.area
+    n_el = len(el)
+    keep = ~(el.is_fin & (speed == 0) & (zero_speed_fins == "off"))
+    a = np.stack([-np.ones(n_el), el.x], axis=1)
+    b = np.stack([np.zeros(n_el), -speed * np.ones(n_el)], axis=1)
+    g = np.stack([np.ones(n_el), -el.x], axis=1) * keep[:, None]
+    if waves is None:
+        ux = uz = np.zeros((grid.n_bins, n_el), complex)
+    else:
+        ux, uz = orbital_velocity_spectrum(waves, el, grid)
+    if speed > 0:
+        linear = np.broadcast_to(q * el.lift_coefficient * speed, (grid.n_bins, n_el))
+    elif method == "describing_function":
+        linear = np.where(el.is_fin, 0.0, q * el.lift_coefficient) * (2 / np.pi) * np.abs(ux)
+    else:
+        sigma_x = np.sqrt(0.5 * np.sum(np.abs(ux[1:]) ** 2, axis=0))
+        linear = np.broadcast_to(np.where(el.is_fin, 0.0, q * el.lift_coefficient)
+                                 * np.sqrt(2 / np.pi) * sigma_x, (grid.n_bins, n_el))
+    return QuadraticTerms(a, b, g, uz, np.array(linear), q * el.drag_coefficient)
+
+
+@dataclass
+class EqlinResult:
+    """The equivalent-linear steady state on the FFT grid.
+
+    Attributes: ``omega`` (n,), ``X`` (n, d), ``t`` (nt,), ``x``, ``v`` (d, nt), ``coefficients``
+    (n, m) the equivalent coefficient of each term at each bin (N s/m), ``residuals`` (the change
+    of X at each iteration), ``iterations``, ``method``, ``tol``, ``seconds``.
+    """
+
+    omega: np.ndarray
+    X: np.ndarray
+    t: np.ndarray
+    x: np.ndarray
+    v: np.ndarray
+    coefficients: np.ndarray
+    residuals: np.ndarray
+    method: str
+    tol: float
+    seconds: float
+    converged: bool = True
+
+    @property
+    def iterations(self) -> int:
+        return len(self.residuals)
+
+    def to_dataset(self, dof_names=None, dof_units=None):
+        """The layout of :meth:`swathlib.nfd.NFDResult.to_dataset` (``residual(iteration)`` is the change of X)."""
+        from .timedomain import _frequency_dataset
+
+        ds = _frequency_dataset(self.omega, self.X, self.t, self.x, self.v, dof_names, dof_units)
+        ds = ds.assign_coords(iteration=("iteration", np.arange(1, self.iterations + 1),
+                                         {"units": "1", "long_name": "equivalent-linearization iteration"}))
+        ds["residual"] = ("iteration", self.residuals, {"units": "1", "long_name":
+                          "max_j ||X_j(new) - X_j(old)|| / ||X_j(new)||"})
+        ds.attrs.update({"method": "equivalent_linearization", "linearization": self.method,
+                         "tol": self.tol, "iterations": self.iterations, "converged": int(self.converged),
+                         "solve_seconds": self.seconds, "n_time": self.t.size})
+        return ds
+
+
+def _receptance_of(system, grid):
+    H = receptance(system) if isinstance(system, Coefficients) else np.asarray(system, complex)
+    if H.ndim != 3 or H.shape[0] != grid.n_bins or H.shape[1] != H.shape[2]:
+        raise ValueError(f"give Coefficients on the grid's bins or a receptance H ({grid.n_bins}, d, d); "
+                         f"got shape {H.shape}")
+    return H
+
+
+def solve(system, grid: spectral.FrequencyGrid, f_ext, elements: forces.Elements, waves, speed: float, *,
+          method="describing_function", controller=None, zero_speed_fins="drag", rho=RHO,
+          tol=1e-10, max_iter=500, relaxation=0.5) -> EqlinResult:
+    """Equivalent-linear heave and pitch in a sine-wave seaway (the report's linear program, ref. 3).
+
+    Parameters
+    ----------
+    system : Coefficients or (n_bins, 2, 2) complex
+        The linear model of eqs 1-15 on the grid's bins, or its receptance (numpy sign).
+    grid : FrequencyGrid
+    f_ext : (n_bins, 2) complex
+        Wave exciting force (N) and moment (N m) on the bins.
+    elements : Elements ; waves : Waves or None ; speed : float (U0, m/s)
+        The same description as :class:`swathlib.forces.ViscousForces`.
+    method : {'describing_function', 'stochastic'}
+        See the module note; the scenarios use ``'describing_function'`` (the report's ref. 3).
+    controller : None
+        Equivalent linearization cannot take the fin controller: anything else raises
+        :class:`ControllerNotSupported` (the report did not run scenario 2 with it).
+
+    Returns
+    -------
+    EqlinResult
+    """
+    if controller is not None:
+        raise ControllerNotSupported(
+            "equivalent linearization cannot take the fin controller (clip, lag and rate limit): "
+            "as in the report, scenario 2 is not solved with the linear program; use nfd or timedomain")
+    H = _receptance_of(system, grid)
+    if H.shape[1] != 2:
+        raise ValueError("the viscous elements act in heave and pitch: the system must have 2 DOFs")
+    terms = element_terms(elements, waves, speed, grid, method=method, zero_speed_fins=zero_speed_fins, rho=rho)
+    start = time.perf_counter()
+    X, c, hist = solve_terms(grid.omega, H, f_ext, terms, method=method, tol=tol, max_iter=max_iter,
+                             relaxation=relaxation)
+    seconds = time.perf_counter() - start
+    XT = X.T
+    x = spectral.to_time(XT, grid.n_time)
+    v = spectral.to_time(1j * grid.omega * XT, grid.n_time)
+    return EqlinResult(grid.omega, X, grid.t, x, v, c, hist, method, float(tol), seconds)
+
+
+def solve_model(system, grid, f_ext, model: forces.ViscousForces, **options) -> EqlinResult:
+    """:func:`solve` with the elements, waves, speed, rho and controller of a ViscousForces model
+    (and its treatment of the fins at zero speed)."""
+    from .timedomain import _fins_removed
+
+    fins = "off" if model.speed == 0 and _fins_removed(model) else "drag"
+    return solve(system, grid, f_ext, model.elements, model.waves, model.speed,
+                 controller=model.controller, rho=model.rho, zero_speed_fins=fins, **options)
