@@ -21,10 +21,7 @@ def _cmd_hydro(args):
 
 
 def _cmd_run(args):
-    try:
-        from . import scenarios
-    except ImportError:
-        raise UserError("the scenarios are not built yet in this version of swathlib") from None
+    from . import scenarios
     scenarios.main_run(args)
 
 
@@ -32,8 +29,15 @@ def _cmd_bench(args):
     from . import bench
     if args.repeat < 1:
         raise UserError(f"--repeat must be at least 1, got {args.repeat}")
-    result = bench.nfd_benchmark(repeats=args.repeat)
-    print(json.dumps(result, default=str) if args.json else bench.format_nfd_benchmark(result))
+    if args.methods:
+        result = bench.nfd_benchmark(repeats=args.repeat)
+        print(json.dumps(result, default=str) if args.json else bench.format_nfd_benchmark(result))
+        return
+    from . import scenarios
+    if args.scenario not in scenarios.SCENARIOS:
+        raise UserError(f"unknown scenario {args.scenario!r}: choose scenario1, scenario2 or scenario3")
+    result = bench.scenario_benchmark(args.scenario, repeats=args.repeat)
+    print(json.dumps(result, default=str) if args.json else bench.format_scenario_benchmark(result))
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -43,11 +47,15 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("scenario", help="scenario1, scenario2, scenario3 or all")
     r.add_argument("--out", default=None, help="output folder (default data/results)")
     r.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                   help="override a scenario parameter, e.g. --set h13=5.0 --set seed=3 (repeatable)")
+                   help="override a scenario parameter (repeatable): speed (kn), h13 (m), seed, gain (rad per m/s) "
+                        "or gain_deg (deg per m/s), tau (s), sample_time (s), n (FFT samples), nfd_method, drag_scale")
     r.set_defaults(func=_cmd_run)
     b = sub.add_parser("bench", help="time the NFD solve against the time-domain simulation")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     b.add_argument("--repeat", type=int, default=5, help="runs per timing (median)")
+    b.add_argument("--scenario", default="scenario3", help="scenario to time (default scenario3)")
+    b.add_argument("--methods", action="store_true",
+                   help="instead, every NFD method on the 1-DOF test oscillators")
     b.set_defaults(func=_cmd_bench)
     h = sub.add_parser("hydro", help="rebuild the hydrodynamic database with Capytaine")
     h.add_argument("--out", default=None, help="output path (default data/swath6a_hydro.nc)")

@@ -153,3 +153,25 @@ def format_nfd_benchmark(result):
 
 if __name__ == "__main__":
     print(format_nfd_benchmark(nfd_benchmark()))
+
+
+def scenario_benchmark(scenario="scenario3", repeats=5) -> dict:
+    """NFD against the time domain on one of the report's scenarios, in one process (contract: ``bench``).
+
+    The time domain runs with the cheapest settings that still agree with NFD within 2 %
+    (:func:`swathlib.timedomain.fastest_settings`); see :func:`swathlib.timedomain.benchmark`.
+    """
+    from . import scenarios, timedomain
+
+    p = scenarios.build(scenario)
+    return timedomain.benchmark(p.coefficients, p.grid, p.f_ext, p.force, scenario=p.scenario.name,
+                                repeats=repeats)
+
+
+def format_scenario_benchmark(r: dict) -> str:
+    """Plain-text summary of :func:`scenario_benchmark`."""
+    s = r["time_domain_settings"]
+    return (f"{r['scenario']}: NFD {1e3 * r['nfd_seconds']:.1f} ms, time domain {r['time_domain_seconds']:.3f} s "
+            f"-> speedup {r['speedup']:.1f}\n"
+            f"time domain at its fastest settings within 2 %: {s}\n"
+            f"largest amplitude difference over the significant bins: {100 * r['max_amplitude_rel_diff']:.3f} %")

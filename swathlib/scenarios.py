@@ -1,0 +1,384 @@
+"""The report's three scenarios, solved by every program, as result datasets (report: "Scenarios simulated").
+
+Design note
+-----------
+A :class:`Scenario` is a small frozen record of what the report varies (speed, sea, phases,
+controller) and what it leaves open (tau, T, N). :func:`build` turns it into a :class:`Problem`:
+the FFT grid, the transfer matrix H on it (eq. 30, from the hydrodynamic database), the wave
+exciting loads F_EXT on the wave bins (Appendix A, eq. 31), and the force model F_NL(t, x, v)
+(eqs 16-27, with the controller of Fig. 2 in scenario 2). The three programs of the report then
+solve the same Problem: :func:`solve_nfd` (eqs 28-33), the time-domain simulator
+(:mod:`swathlib.timedomain`) and equivalent linearization (:mod:`swathlib.eqlin`). :func:`run`
+puts their answers into one dataset in the contract's layout, and ``python -m swathlib run``
+writes it to ``data/results/scenarioN.nc``.
+
+1. ``scenario1``: 10 kn into head sea state 6 (H1/3 = 4.57 m), the 15 tabulated waves, open loop;
+2. ``scenario2``: scenario 1 with the fin controller;
+3. ``scenario3``: 0 kn, the 12 tabulated waves.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from . import craft as craft_mod
+from . import forces, hydro, io, linear, nfd, report, seaway, spectral
+from .constants import DEG, KNOT
+from .controller import FinController
+
+__all__ = ["Scenario", "SCENARIOS", "Problem", "build", "solve_nfd", "method_survey", "run", "RESULTS_DIR"]
+
+RESULTS_DIR = report.DATA_DIR / "results"
+DOFS = ("heave", "pitch")
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One of the report's scenarios, with every parameter the reader may change.
+
+    Parameters
+    ----------
+    name : str
+    speed_knots : float
+        Forward speed, knots: 0 or 10 (the speeds of Appendix A and of the hydrodynamic database).
+    h13 : float
+        Significant wave height, m. At the report's 4.57 m the printed amplitudes are used (with the
+        misprint corrected); otherwise :func:`swathlib.seaway.sine_wave_amplitudes` gives them.
+    seed : int
+        Seed of the random phases gamma_i / Omega_i (``numpy.random.default_rng``).
+    controller : bool
+        Whether the fin controller of Fig. 2 drives the fins (scenario 2).
+    gain, tau, sample_time : float
+        Controller gain gamma (rad per m/s), lag time constant (s) and sampling interval (s).
+    n_time : int
+        FFT samples per period (N); 512 by the report's rule, see :class:`swathlib.spectral.FrequencyGrid`.
+    nfd_method : str
+        The NFD method whose answer is the scenario's result (every method's iteration count is
+        recorded as well).
+    drag_scale : float
+        Factor on every cross-flow drag coefficient (1 = the report's), for studies of the
+        strength of the nonlinearity.
+    """
+
+    name: str
+    speed_knots: float
+    h13: float = report.H13_SEA_STATE_6
+    seed: int = 1
+    controller: bool = False
+    gain: float = FinController.gain
+    tau: float = FinController.tau
+    sample_time: float = FinController.sample_time
+    n_time: int = 512
+    nfd_method: str = nfd.DEFAULT_METHOD
+    drag_scale: float = 1.0
+
+    def __post_init__(self):
+        if float(self.speed_knots) not in report.SPEEDS_KNOTS:
+            raise ValueError(f"speed_knots must be 0 or 10 (the speeds of Appendix A's tables and of the "
+                             f"hydrodynamic database), got {self.speed_knots!r}")
+        for name in ("h13", "tau", "sample_time"):
+            v = float(getattr(self, name))
+            if not (math.isfinite(v) and v > 0):
+                raise ValueError(f"{name} must be a positive number, got {getattr(self, name)!r}")
+        for name in ("gain", "drag_scale"):
+            v = float(getattr(self, name))
+            if not (math.isfinite(v) and v >= 0):
+                raise ValueError(f"{name} must be a number >= 0, got {getattr(self, name)!r}")
+        if int(self.n_time) != self.n_time or self.n_time < 64 or self.n_time % 2:
+            raise ValueError(f"n_time must be an even integer >= 64, got {self.n_time!r}")
+        if self.nfd_method not in nfd.METHODS:
+            raise ValueError(f"nfd_method must be one of {', '.join(nfd.METHODS)}, got {self.nfd_method!r}")
+        if self.controller and float(self.speed_knots) == 0:
+            raise ValueError("the controller needs forward speed: at 0 kn the fins are not force effectors")
+
+    def replace(self, **changes) -> "Scenario":
+        """A copy with some parameters changed (validated); unknown names are a clear error."""
+        known = {f.name for f in dataclasses.fields(self)}
+        unknown = sorted(set(changes) - known)
+        if unknown:
+            raise ValueError(f"unknown scenario parameter {unknown[0]!r}; known: {', '.join(sorted(known))}")
+        return dataclasses.replace(self, **changes)
+
+    @property
+    def fin_controller(self) -> FinController | None:
+        if not self.controller:
+            return None
+        return FinController(gain=self.gain, tau=self.tau, sample_time=self.sample_time)
+
+
+SCENARIOS = {
+    "scenario1": Scenario("scenario1", 10.0),
+    "scenario2": Scenario("scenario2", 10.0, controller=True),
+    "scenario3": Scenario("scenario3", 0.0),
+}
+
+
+@dataclass
+class Problem:
+    """Everything the three programs need to solve one scenario (built once by :func:`build`)."""
+
+    scenario: Scenario
+    grid: spectral.FrequencyGrid
+    table: xr.Dataset                 # Appendix A at this speed
+    amplitude: np.ndarray             # (m,) sine-wave amplitudes, m
+    phase: np.ndarray                 # (m,) random phases, rad
+    wave: np.ndarray                  # (n_bins,) complex wave amplitude at the origin on the bins
+    f_ext: np.ndarray                 # (n_bins, 2) complex F_EXT (eq. 31)
+    coefficients: linear.Coefficients
+    H: np.ndarray                     # (n_bins, 2, 2) receptance, numpy convention (eq. 30)
+    elements: forces.Elements
+    waves: forces.Waves
+    force: forces.ViscousForces       # F_NL(t, x, v) on grid.t
+    extra: dict = field(default_factory=dict)
+
+
+def _elements(craft, drag_scale: float) -> forces.Elements:
+    el = forces.Elements.from_craft(craft)
+    if drag_scale == 1.0:
+        return el
+    return forces.Elements(el.kind, el.x, el.y, el.z, el.area, el.lift_coefficient,
+                           el.drag_coefficient * drag_scale, el.fin_index)
+
+
+def _coefficients(ds: xr.Dataset, speed_knots: float, grid: spectral.FrequencyGrid) -> linear.Coefficients:
+    """Coefficients of the database on the FFT bins (the database is stored on the 512-sample grid)."""
+    c = linear.Coefficients.from_hydro(ds, speed_knots)
+    k = np.rint(c.omega / grid.d_omega)
+    if not np.allclose(c.omega, k * grid.d_omega, rtol=0, atol=1e-9) or c.omega[-1] < grid.nyquist - 1e-9:
+        raise ValueError(f"the hydrodynamic database covers 0 to {c.omega[-1]:.4g} rad/s in steps of "
+                         f"{c.omega[1]:.4g}: n_time={grid.n_time} needs {grid.nyquist:.4g} rad/s; use n_time <= "
+                         f"{2 * (len(c.omega) - 1)} or rebuild the database")
+    idx = np.searchsorted(k, np.arange(grid.n_bins))
+    return linear.Coefficients(grid.omega, c.inertia, c.added_mass[idx], c.damping[idx], c.stiffness)
+
+
+def build(scenario: Scenario | str, *, craft=None, hydro_ds: xr.Dataset | None = None) -> Problem:
+    """The NFD problem of a scenario: grid, H, F_EXT, force model (eqs 28-32)."""
+    scn = SCENARIOS[scenario] if isinstance(scenario, str) else scenario
+    craft = craft or craft_mod.load()
+    hydro_ds = hydro_ds if hydro_ds is not None else hydro.load()
+    table = report.appendix_a(scn.speed_knots)
+    we = table.omega_e.values
+    grid = spectral.FrequencyGrid.for_frequencies(we, n_time=scn.n_time)
+    if math.isclose(scn.h13, report.H13_SEA_STATE_6):
+        amplitude = table.amplitude_corrected.values
+    else:
+        amplitude = seaway.sine_wave_amplitudes(scn.h13, we, scn.speed_knots)
+    phase = seaway.random_phases(we.size, scn.seed)
+    loads = np.stack([table.force_amplitude.values, table.moment_amplitude.values], -1)
+    phases = np.stack([table.force_phase.values, table.moment_phase.values], -1)
+    f_ext, wave = linear.sine_wave_forcing(grid, we, amplitude, loads, phases, phase)
+    coeffs = _coefficients(hydro_ds, scn.speed_knots, grid)
+    elements = _elements(craft, scn.drag_scale)
+    speed = scn.speed_knots * KNOT
+    waves = forces.Waves.head_seas(amplitude, we, speed, phase)
+    model = forces.ViscousForces(elements, waves, speed, grid.t, controller=scn.fin_controller)
+    extra = {"craft_path": str(getattr(craft, "path", "")),
+             "hydro_git_commit": str(hydro_ds.attrs.get("git_commit", "unknown")),
+             "hydro_created_utc": str(hydro_ds.attrs.get("created_utc", hydro_ds.attrs.get("created", "unknown")))}
+    return Problem(scn, grid, table, amplitude, phase, wave, f_ext, coeffs, linear.receptance(coeffs),
+                   elements, waves, model, extra)
+
+
+def solve_nfd(problem: Problem, method: str | None = None, **kwargs) -> nfd.NFDResult:
+    """Solve eq. 28 for the scenario with the NFD solver (method: the scenario's by default)."""
+    return nfd.solve(problem.grid.omega, problem.H, problem.f_ext, problem.force,
+                     method=method or problem.scenario.nfd_method, **kwargs)
+
+
+def method_survey(problem: Problem, methods=nfd.METHODS, tol: float = 1e-8) -> dict:
+    """Iterations of every NFD method on the scenario, or where and how it failed."""
+    out = {}
+    for m in methods:
+        try:
+            r = solve_nfd(problem, m, tol=tol)
+            out[m] = {"converged": True, "iterations": r.iterations, "residual": float(r.residuals[-1])}
+        except nfd.ConvergenceError as e:
+            out[m] = {"converged": False, "iterations": e.iteration, "residual": float(e.residual),
+                      "reason": str(e)}
+    return out
+
+
+def _wave_relative_phase(X: np.ndarray, wave: np.ndarray) -> np.ndarray:
+    """Phase of each DOF relative to the wave component at its bin, (d, n); NaN where there is none."""
+    has = np.abs(wave) > 0
+    rel = np.full(X.T.shape, np.nan)
+    rel[:, has] = np.angle(X.T[:, has] / wave[has])
+    return rel
+
+
+def _fin_series(problem: Problem, X: np.ndarray):
+    """Fin order and fin angle over one period for the motion X (the controller's periodic state)."""
+    v = spectral.to_time(1j * problem.grid.omega * X.T, problem.grid.n_time)
+    x = spectral.to_time(X.T, problem.grid.n_time)
+    problem.force(problem.grid.t, x, v)
+    return problem.force.fin_order, problem.force.fin_angle
+
+
+def _time_domain(problem: Problem, tol: float, progress):
+    from . import timedomain
+
+    return timedomain.simulate(problem.coefficients, problem.grid, problem.f_ext, viscous=problem.force,
+                               tol=tol, progress=progress)
+
+
+def _eqlin(problem: Problem, method: str):
+    from . import eqlin
+
+    if problem.scenario.controller:
+        return None                  # the linear program cannot take the controller (report)
+    return eqlin.solve_model(problem.coefficients, problem.grid, problem.f_ext, problem.force, method=method)
+
+
+def heave_resonance(X_nfd: np.ndarray, wave: np.ndarray) -> int:
+    """The wave-input bin of the largest NFD heave amplitude (the report's "heave resonance")."""
+    bins = np.flatnonzero(np.abs(wave) > 0)
+    return int(bins[np.argmax(np.abs(X_nfd[bins, 0]))])
+
+
+def run(scenario: Scenario | str, *, craft=None, hydro_ds=None, td_tol: float = 1e-4, progress=None) -> xr.Dataset:
+    """Solve a scenario with NFD (and a survey of every NFD method), the time domain and
+    equivalent linearization, as one dataset in the contract's layout (``data/results/scenarioN.nc``)."""
+    problem = build(scenario, craft=craft, hydro_ds=hydro_ds)
+    scn, grid = problem.scenario, problem.grid
+    res = solve_nfd(problem)
+    survey = method_survey(problem)
+    td = _time_domain(problem, td_tol, progress)
+    el = _eqlin(problem, "describing_function")
+    el_s = _eqlin(problem, "stochastic")
+    nan_X = np.full_like(res.X, np.nan)
+    Xs = [res.X, td.X, el.X if el is not None else nan_X]
+    xs = [res.x, td.x, el.x if el is not None else np.full_like(res.x, np.nan)]
+    k_res = heave_resonance(res.X, problem.wave)
+    ds = xr.Dataset(
+        {
+            "amplitude": (("simulation", "dof", "omega"), np.stack([np.abs(X).T for X in Xs])),
+            "phase": (("simulation", "dof", "omega"), np.stack([_wave_relative_phase(X, problem.wave) for X in Xs])),
+            "motion": (("simulation", "dof", "time"), np.stack(xs)),
+            "wave_amplitude": ("omega", np.abs(problem.wave)),
+            "wave_phase": ("omega", np.where(np.abs(problem.wave) > 0, np.angle(problem.wave) + np.pi / 2, np.nan)),
+            "nfd_residual": ("iteration", np.asarray(res.residuals)),
+            "nfd_method_iterations": ("nfd_method", [survey[m]["iterations"] for m in nfd.METHODS]),
+            "nfd_method_converged": ("nfd_method", [int(survey[m]["converged"]) for m in nfd.METHODS]),
+            "nfd_method_residual": ("nfd_method", [survey[m]["residual"] for m in nfd.METHODS]),
+            "amplitude_eqlin_stochastic": (("dof", "omega"), np.abs(el_s.X).T if el_s is not None else np.abs(nan_X).T),
+        },
+        coords={"simulation": ["nfd", "time_domain", "equivalent_linearization"], "dof": list(DOFS),
+                "omega": grid.omega, "time": grid.t, "iteration": np.arange(1, len(res.residuals) + 1),
+                "nfd_method": list(nfd.METHODS)},
+    )
+    if scn.controller:
+        order, angle = _fin_series(problem, res.X)
+        ds["fin_order"] = ("time", order)
+        ds["fin_angle"] = ("time", angle)
+        ds["fin_order_time_domain"] = ("time", td.fin_order)
+        ds["fin_angle_time_domain"] = ("time", td.fin_angle)
+    ds = _annotate(ds)
+    agree = _agreement(problem, res, td)
+    eq = (float(abs(abs(el.X[k_res, 0]) - abs(res.X[k_res, 0])) / abs(res.X[k_res, 0]))
+          if el is not None else float("nan"))
+    eq_s = (float(abs(abs(el_s.X[k_res, 0]) - abs(res.X[k_res, 0])) / abs(res.X[k_res, 0]))
+            if el_s is not None else float("nan"))
+    ds.attrs = {
+        "title": f"SWATH 6A, {scn.name}: NFD, time domain and equivalent linearization",
+        "scenario": scn.name, "speed_knots": float(scn.speed_knots), "h13_m": float(scn.h13),
+        "n_waves": int(problem.amplitude.size), "phase_seed": int(scn.seed),
+        "nfd_method": res.method, "nfd_iterations": int(res.iterations), "converged": int(res.converged),
+        "nfd_tol": 1e-8, "heave_resonance_omega": float(grid.omega[k_res]),
+        "eqlin_discrepancy_heave_resonance": eq,
+        "eqlin_discrepancy_heave_resonance_stochastic": eq_s,
+        "eqlin_method": "describing_function (per-frequency amplitude, the report's reference 3)",
+        "td_nfd_max_amplitude_rel_diff": agree["max_amplitude_rel_diff"],
+        "td_nfd_max_phase_diff_rad": agree["max_phase_diff"],
+        "td_periods": float(td.periods), "td_tol": td_tol,
+        "controller": int(scn.controller), "gain_rad_per_m_s": float(scn.gain), "tau_s": float(scn.tau),
+        "sample_time_s": float(scn.sample_time), "n_time": int(grid.n_time), "d_omega": float(grid.d_omega),
+        "drag_scale": float(scn.drag_scale),
+        "report_eqlin_discrepancy": {"scenario1": 0.11, "scenario3": 0.35}.get(scn.name, float("nan")),
+        **io.provenance(**dataclasses.asdict(scn), **problem.extra, td_tol=td_tol),
+    }
+    return ds
+
+
+def _agreement(problem, res, td) -> dict:
+    from . import timedomain
+
+    return timedomain.agreement(td.X, res.X, problem.wave)
+
+
+def _annotate(ds: xr.Dataset) -> xr.Dataset:
+    units = {"amplitude": ("motion amplitude (heave m, pitch rad)", "m or rad"),
+             "amplitude_eqlin_stochastic": ("amplitude by stochastic equivalent linearization (sqrt(8/pi) sigma)", "m or rad"),
+             "nfd_method_iterations": ("iterations of each NFD method (at failure if it did not converge)", "1"),
+             "nfd_method_converged": ("whether each NFD method converged (1) or raised ConvergenceError (0)", "1"),
+             "nfd_method_residual": ("last residual of each NFD method", "1"),
+             "fin_order_time_domain": ("fin order in the time-domain simulation", "rad"),
+             "fin_angle_time_domain": ("fin angle in the time-domain simulation", "rad"),
+             "nfd_method": ("NFD method", "")}
+    for name, (long_name, unit) in units.items():
+        if name in ds.variables:
+            ds[name].attrs.update(long_name=long_name, units=unit)
+    return io.annotate(ds)
+
+
+def _parse_value(text: str):
+    low = text.strip().lower()
+    if low in ("true", "yes", "on"):
+        return True
+    if low in ("false", "no", "off"):
+        return False
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return text
+
+
+#: Command-line names of the scenario parameters that are not spelt as the field (units as the user types them).
+_ALIASES = {"speed": "speed_knots", "n": "n_time", "gain_deg": "gain"}
+
+
+def overrides(pairs) -> dict:
+    """``["h13=5.0", "seed=3", "gain_deg=6.1"]`` -> Scenario fields (``gain_deg`` is in deg/(m/s))."""
+    out = {}
+    for pair in pairs:
+        if "=" not in pair:
+            raise ValueError(f"--set takes NAME=VALUE, got {pair!r}")
+        name, value = pair.split("=", 1)
+        name = name.strip()
+        field_name = _ALIASES.get(name, name)
+        v = _parse_value(value)
+        if name == "gain_deg":
+            if not isinstance(v, (int, float)) or isinstance(v, bool):
+                raise ValueError(f"gain_deg must be a number of deg/(m/s), got {value!r}")
+            v = v * DEG
+        out[field_name] = v
+    return out
+
+
+def main_run(args) -> list[Path]:
+    """``python -m swathlib run {scenario1,scenario2,scenario3,all} [--out DIR] [--set NAME=VALUE ...]``."""
+    names = list(SCENARIOS) if args.scenario == "all" else [args.scenario]
+    unknown = [n for n in names if n not in SCENARIOS]
+    if unknown:
+        raise ValueError(f"unknown scenario {unknown[0]!r}: choose scenario1, scenario2, scenario3 or all")
+    changes = overrides(args.set)
+    chosen = [SCENARIOS[n].replace(**changes) for n in names]     # validate every override before solving
+    out_dir = Path(args.out) if args.out else RESULTS_DIR
+    craft, hydro_ds = craft_mod.load(), hydro.load()
+    written = []
+    for scn in chosen:
+        ds = run(scn, craft=craft, hydro_ds=hydro_ds)
+        path = io.write(ds, out_dir / f"{scn.name}.nc")
+        print(f"{scn.name}: NFD ({ds.attrs['nfd_method']}) {ds.attrs['nfd_iterations']} iterations; "
+              f"time domain within {100 * ds.attrs['td_nfd_max_amplitude_rel_diff']:.2f} %; "
+              f"equivalent linearization off by {100 * ds.attrs['eqlin_discrepancy_heave_resonance']:.1f} % "
+              f"at heave resonance -> {path}")
+        written.append(path)
+    return written
