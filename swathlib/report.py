@@ -137,3 +137,10 @@ def errata_table(speed_knots=None):
 
     rows = [e for e in errata() if speed_knots is None or e["speed_knots"] == float(speed_knots)]
     return pd.DataFrame(rows)[["speed_knots", "component", "list", "field", "printed", "corrected", "evidence"]]
+
+
+def departures_table():
+    """Every departure from the printed report (equations, figures, choices), with evidence (book chapter 13)."""
+    import pandas as pd
+
+    return pd.DataFrame(_read_csv("report_departures.csv")).set_index("where")

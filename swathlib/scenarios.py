@@ -63,6 +63,9 @@ class Scenario:
     drag_scale : float
         Factor on every cross-flow drag coefficient (1 = the report's), for studies of the
         strength of the nonlinearity.
+    wave_components : tuple of int
+        The wave components kept (numbered 1.. as in Appendix A); empty keeps them all. A single
+        component turns the sea into one tone (used to show where equivalent linearization holds).
     """
 
     name: str
@@ -76,6 +79,7 @@ class Scenario:
     n_time: int = 512
     nfd_method: str = nfd.DEFAULT_METHOD
     drag_scale: float = 1.0
+    wave_components: tuple = ()
 
     def __post_init__(self):
         if float(self.speed_knots) not in report.SPEEDS_KNOTS:
@@ -93,6 +97,12 @@ class Scenario:
             raise ValueError(f"n_time must be an even integer >= 64, got {self.n_time!r}")
         if self.nfd_method not in nfd.METHODS:
             raise ValueError(f"nfd_method must be one of {', '.join(nfd.METHODS)}, got {self.nfd_method!r}")
+        comps = tuple(int(c) for c in self.wave_components)
+        n_waves = report.appendix_a(self.speed_knots).sizes["omega_e"]
+        if any(c < 1 or c > n_waves for c in comps):
+            raise ValueError(f"wave_components must be numbers 1..{n_waves} (Appendix A at {self.speed_knots:g} kn), "
+                             f"got {self.wave_components!r}")
+        object.__setattr__(self, "wave_components", comps)
         if self.controller and float(self.speed_knots) == 0:
             raise ValueError("the controller needs forward speed: at 0 kn the fins are not force effectors")
 
@@ -170,6 +180,8 @@ def build(scenario: Scenario | str, *, craft=None, hydro_ds: xr.Dataset | None =
     else:
         amplitude = seaway.sine_wave_amplitudes(scn.h13, we, scn.speed_knots)
     phase = seaway.random_phases(we.size, scn.seed)
+    if scn.wave_components:
+        amplitude = np.where(np.isin(np.arange(1, we.size + 1), scn.wave_components), amplitude, 0.0)
     loads = np.stack([table.force_amplitude.values, table.moment_amplitude.values], -1)
     phases = np.stack([table.force_phase.values, table.moment_phase.values], -1)
     f_ext, wave = linear.sine_wave_forcing(grid, we, amplitude, loads, phases, phase)
@@ -382,3 +394,158 @@ def main_run(args) -> list[Path]:
               f"at heave resonance -> {path}")
         written.append(path)
     return written
+
+
+def load_results(name: str, directory=None, *, check: bool = True, rtol: float = 1e-6) -> xr.Dataset:
+    """A stored scenario result (``data/results/<name>.nc``), checked against the code.
+
+    With ``check`` the scenario is rebuilt from its stored parameters and solved again with NFD (a
+    few tens of milliseconds); if the stored NFD amplitudes differ by more than ``rtol`` the file
+    is stale and a clear error says how to regenerate it. The book loads its results this way.
+    """
+    path = Path(directory or RESULTS_DIR) / f"{name}.nc"
+    if not path.exists():
+        raise FileNotFoundError(f"{path} is missing: run `python -m swathlib run all` to write it")
+    ds = io.read(path)
+    if check:
+        import json
+
+        stored = json.loads(ds.attrs["inputs"])
+        fields = {f.name for f in dataclasses.fields(Scenario)}
+        scn = Scenario(**{k: v for k, v in stored.items() if k in fields})
+        X = solve_nfd(build(scn)).X
+        ref = ds.amplitude.sel(simulation="nfd").transpose("omega", "dof").values
+        err = float(np.max(np.abs(np.abs(X) - ref)) / np.max(ref))
+        if err > rtol:
+            raise ValueError(f"{path} does not match the code (NFD amplitudes differ by {err:.2g} of the peak): "
+                             "regenerate it with `python -m swathlib run all`")
+    return ds
+
+
+def summary(datasets) -> "pandas.DataFrame":
+    """The headline numbers of one or more scenario results, one row each (for the book's tables)."""
+    import pandas as pd
+
+    rows = []
+    for ds in ([datasets] if hasattr(datasets, "attrs") else datasets):
+        a = ds.attrs
+        it = dict(zip(ds.nfd_method.values, ds.nfd_method_iterations.values))
+        ok = dict(zip(ds.nfd_method.values, ds.nfd_method_converged.values))
+        rows.append({
+            "scenario": a["scenario"], "speed (kn)": a["speed_knots"], "controller": bool(a["controller"]),
+            **{f"{m} iterations": (int(it[m]) if ok[m] else f"diverged at {int(it[m])}") for m in nfd.METHODS},
+            "heave resonance ω (rad/s)": a["heave_resonance_omega"],
+            "NFD heave at resonance (m)": float(ds.amplitude.sel(simulation="nfd", dof="heave",
+                                                                  omega=a["heave_resonance_omega"])),
+            "time domain vs NFD, max amplitude diff (%)": 100 * a["td_nfd_max_amplitude_rel_diff"],
+            "eq. lin. vs NFD at heave resonance (%)": 100 * a["eqlin_discrepancy_heave_resonance"],
+            "report (%)": 100 * a["report_eqlin_discrepancy"],
+        })
+    return pd.DataFrame(rows).set_index("scenario")
+
+
+def eqlin_experiment(name: str = "scenario3") -> "pandas.DataFrame":
+    """Equivalent linearization against NFD at heave resonance, for the whole sea and for one wave.
+
+    With the resonance wave alone the response is nearly a single sinusoid and the describing
+    function is the right linearization; with the whole sea the drag responds to the sum of all the
+    waves' velocities, which the per-frequency coefficient does not see (the report's argument).
+    """
+    import pandas as pd
+
+    base = SCENARIOS[name]
+    rows = []
+    full = build(base)
+    k = heave_resonance(solve_nfd(full).X, full.wave)
+    component = int(np.flatnonzero(np.isclose(full.table.omega_e.values, full.grid.omega[k]))[0]) + 1
+    for label, scn in (("the whole sea", base), (f"wave {component} alone", base.replace(wave_components=(component,)))):
+        p = build(scn)
+        nfd_amp = abs(solve_nfd(p).X[k, 0])
+        row = {"sea": label, "NFD heave (m)": nfd_amp}
+        for method in ("describing_function", "stochastic"):
+            el = abs(_eqlin(p, method).X[k, 0])
+            row[f"{method} (m)"] = el
+            row[f"{method} vs NFD (%)"] = 100 * (el - nfd_amp) / nfd_amp
+        rows.append(row)
+    return pd.DataFrame(rows).set_index("sea")
+
+
+def seed_spread(name: str, seeds=range(1, 21)) -> "pandas.DataFrame":
+    """The equivalent-linearization discrepancy at heave resonance for many random-phase seeds."""
+    import pandas as pd
+
+    rows = []
+    for seed in seeds:
+        p = build(SCENARIOS[name].replace(seed=int(seed)))
+        X = solve_nfd(p).X
+        k = heave_resonance(X, p.wave)
+        el = _eqlin(p, "describing_function").X
+        rows.append({"seed": int(seed), "heave resonance ω (rad/s)": p.grid.omega[k], "NFD heave (m)": abs(X[k, 0]),
+                     "discrepancy (%)": 100 * abs(abs(el[k, 0]) - abs(X[k, 0])) / abs(X[k, 0])})
+    return pd.DataFrame(rows).set_index("seed")
+
+
+def _variant(scn: Scenario, craft, hydro_ds, *, k_yy_scale: float = 1.0, n_sections: int | None = None) -> Problem:
+    """A scenario's problem with the assumed pitch radius of gyration scaled or the hull re-sectioned."""
+    from . import hull
+
+    p = build(scn, craft=craft, hydro_ds=hydro_ds)
+    if k_yy_scale != 1.0:
+        inertia = p.coefficients.inertia.copy()
+        inertia[1, 1] *= k_yy_scale ** 2
+        p.coefficients = dataclasses.replace(p.coefficients, inertia=inertia)
+        p.H = linear.receptance(p.coefficients)
+    if n_sections is not None:
+        sec = hull.sections(craft_mod.geometry(craft), n_sections)
+        fins = p.elements.is_fin
+        el = p.elements
+        n_h = sec["x"].size
+        p.elements = forces.Elements(
+            np.r_[["hull"] * n_h, el.kind[fins]], np.r_[sec["x"], el.x[fins]], np.r_[sec["y"], el.y[fins]],
+            np.r_[sec["z"], el.z[fins]], np.r_[sec["area"], el.area[fins]],
+            np.r_[np.full(n_h, craft["viscous.a0"]), el.lift_coefficient[fins]],
+            np.r_[np.full(n_h, craft["viscous.hull_drag_coefficient"] * scn.drag_scale), el.drag_coefficient[fins]],
+            np.r_[np.full(n_h, -1), el.fin_index[fins]])
+        p.force = forces.ViscousForces(p.elements, p.waves, p.force.speed, p.grid.t, controller=scn.fin_controller)
+    return p
+
+
+def _headline(p: Problem) -> dict:
+    X = solve_nfd(p).X
+    k = heave_resonance(X, p.wave)
+    el = _eqlin(p, "describing_function")
+    return {"heave at resonance (m)": abs(X[k, 0]),
+            "eq. lin. discrepancy (%)": (100 * abs(abs(el.X[k, 0]) - abs(X[k, 0])) / abs(X[k, 0])
+                                         if el is not None else float("nan"))}
+
+
+def sensitivity(seeds=range(1, 21)) -> "pandas.DataFrame":
+    """The headline numbers against the random phases and the assumed parameters (issue: scenarios).
+
+    Rows: the report's scenarios at the defaults; the spread over ``seeds``; the lag time constant tau
+    (scenario 2); the pitch radius of gyration (x 0.8, x 1.2); the number of hull sections per hull
+    (20, 80 against 40). Columns: heave at resonance and the equivalent-linearization discrepancy.
+    """
+    import pandas as pd
+
+    craft, hydro_ds = craft_mod.load(), hydro.load()
+    rows = []
+    def add(label, name, p):
+        rows.append({"variant": label, "scenario": name, **_headline(p)})
+    for name in SCENARIOS:
+        add("default", name, build(SCENARIOS[name], craft=craft, hydro_ds=hydro_ds))
+    for name in ("scenario1", "scenario3"):
+        vals = [_headline(build(SCENARIOS[name].replace(seed=int(s)), craft=craft, hydro_ds=hydro_ds))
+                for s in seeds]
+        for stat, fn in (("mean", np.mean), ("std", np.std), ("min", np.min), ("max", np.max)):
+            rows.append({"variant": f"{len(vals)} seeds: {stat}", "scenario": name,
+                         **{k: float(fn([v[k] for v in vals])) for k in vals[0]}})
+    for tau in (0.1, 1.0):
+        add(f"tau = {tau:g} s", "scenario2", build(SCENARIOS["scenario2"].replace(tau=tau), craft=craft, hydro_ds=hydro_ds))
+    for s in (0.8, 1.2):
+        for name in ("scenario1", "scenario3"):
+            add(f"k_yy x {s:g}", name, _variant(SCENARIOS[name], craft, hydro_ds, k_yy_scale=s))
+    for n in (20, 80):
+        for name in ("scenario1", "scenario3"):
+            add(f"{n} sections per hull", name, _variant(SCENARIOS[name], craft, hydro_ds, n_sections=n))
+    return pd.DataFrame(rows).set_index(["variant", "scenario"])
