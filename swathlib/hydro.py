@@ -1,0 +1,423 @@
+"""The hydrodynamic database of the reconstructed SWATH 6A: added mass, damping and excitation.
+
+Design note
+-----------
+The report's equations 1-2 need the frequency-dependent coefficients A33 ... B55 at every encounter
+frequency of its FFT grid; the report took them from Lee's strip-theory programme (report, ref. 1).
+:func:`build_database` computes them with Capytaine (boundary elements) for the fitted geometry of
+``data/swath6a.toml`` and writes ``data/swath6a_hydro.nc``; :func:`load` reads it back.
+
+- Grid: the encounter frequencies omega_e = k d_omega, k = 0 .. 256 (d_omega = 0.0425 rad/s,
+  n_time = 512: the scenarios' FFT grid, Nyquist 10.88 rad/s), speeds 0 and 10 kn, head seas.
+- Capytaine solves the bins up to ``omega_solved_max``, where the mesh still resolves the waves
+  (encounter wavelength >= 8 panel radii, Capytaine's own rule). Above it, the tail:
+  A(omega) = A_inf + (A(omega_c) - A_inf) (omega_c / omega)^2 with Capytaine's infinite-frequency
+  added mass A_inf, and B(omega) = B(omega_c) (omega_c / omega)^4; the excitation is set to 0 there
+  (the report's seaways end at 1.66 rad/s).
+- omega = 0 (the mean): the zero-frequency limit A(0) of Capytaine at zero speed (rigid free surface),
+  B(0) = 0, and the hydrostatic excitation [C33, C35] of a uniform rise of the water. The speed terms
+  U/omega^2 and U^2/omega^2 of the forward-speed coefficients have no finite limit there and are not
+  included in that bin.
+- 10 kn: ``added_mass`` / ``radiation_damping`` are the zero-speed 3-D coefficients at the encounter
+  frequency with the strip-theory speed terms of Salvesen, Tuck and Faltinsen (1970), the approach of
+  the report's ref. 1 (Lee). Capytaine's approximate forward-speed model (the m-terms of a uniform
+  stream in the body condition, the Green function at the encounter frequency; problems take the wave
+  frequency omega, converted from omega_e) is kept for comparison in ``*_capytaine_forward_speed``:
+  for this hull its B55 turns negative at 10 kn (an anti-damped pitch, an artefact of neglecting the
+  steady-flow interaction), so it is not the default. ``excitation_force`` at 10 kn is Capytaine's
+  forward-speed diffraction plus Froude-Krylov, the model the geometry was fitted with.
+- Excitation convention: ``excitation_force`` is the complex amplitude F per metre of wave amplitude
+  such that the load is Re(F exp(+i omega_e t)) for the wave elevation Re(exp(+i omega_e t)) =
+  cos(omega_e t) at the origin; equivalently |F| sin(omega_e t + arg F) for the wave sin(omega_e t), so
+  arg F is the phase gamma of the report's Appendix A tables (numpy's sign convention; Capytaine's
+  own result is its complex conjugate).
+"""
+from __future__ import annotations
+
+import logging
+import os
+import subprocess
+import time
+from contextlib import contextmanager
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from . import __version__, craft as craft_mod, hull
+from .constants import G, KNOT, RHO
+
+os.environ.setdefault("CAPYTAINE_CACHE_DIR", str(Path(__file__).resolve().parent.parent / ".cache" / "capytaine"))
+
+__all__ = ["load", "build_database", "compute", "HYDRO_PATH", "PANEL_SIZE", "COARSE_PANEL_SIZE", "D_OMEGA",
+           "N_TIME", "SPEEDS", "DOFS", "stf_speed_corrections", "haskind_excitation", "natural_frequencies",
+           "tail", "encounter_grid"]
+
+LOG = logging.getLogger(__name__)
+
+HYDRO_PATH = Path(__file__).resolve().parent.parent / "data" / "swath6a_hydro.nc"
+D_OMEGA = 0.0425          #: bin spacing of the scenarios' FFT grid, rad/s
+N_TIME = 512              #: samples per period of that grid (bins 0 .. 256)
+SPEEDS = (0.0, 10.0)      #: knots
+DOFS = ("Heave", "Pitch")
+PANEL_SIZE = 1.4          #: m, the database mesh (about 1,900 panels)
+COARSE_PANEL_SIZE = 2.5   #: m, the --coarse mesh (about 600 panels)
+COARSE_STRIDE = 4         #: --coarse solves every 4th bin and interpolates between them
+_MIN_WAVELENGTH_PANELS = 8.0
+
+_UNITS = {"added_mass": "kg | kg m | kg m^2", "radiation_damping": "N s/m | N s | N m s/rad",
+          "excitation_force": "N/m | N m/m", "hydrostatic_stiffness": "N/m | N | N m/rad",
+          "inertia_matrix": "kg | kg m | kg m^2"}
+
+
+def encounter_grid() -> np.ndarray:
+    """The encounter frequencies of the database: k x 0.0425 rad/s, k = 0 .. 256."""
+    return np.arange(N_TIME // 2 + 1) * D_OMEGA
+
+
+def _wave_frequency(omega_e, speed_knots):
+    from .fitting import wave_frequency
+    return wave_frequency(omega_e, speed_knots)
+
+
+@contextmanager
+def _quiet_capytaine():
+    lg = logging.getLogger("capytaine")
+    old = lg.level
+    lg.setLevel(logging.ERROR)
+    try:
+        yield
+    finally:
+        lg.setLevel(old)
+
+
+def _solve_bin(solver, body, omega_e: float, speed_knots: float, with_diffraction: bool = True) -> dict:
+    """Radiation (Heave, Pitch) and diffraction at one encounter frequency; Capytaine's sign convention."""
+    import capytaine as cpt
+    from capytaine.bem.airy_waves import froude_krylov_force
+
+    u = speed_knots * KNOT
+    w = float(_wave_frequency(omega_e, speed_knots)) if np.isfinite(omega_e) and omega_e > 0 else omega_e
+    kw = dict(body=body, omega=w, rho=RHO, g=G)
+    if u:
+        kw.update(forward_speed=u, wave_direction=np.pi)
+    pbs = [cpt.RadiationProblem(radiating_dof=d, **kw) for d in DOFS]
+    if with_diffraction:
+        pbs.append(cpt.DiffractionProblem(**{**kw, "wave_direction": np.pi}))
+    res = solver.solve_all(pbs, progress_bar=False, keep_details=not u)
+    a = np.array([[res[j].added_mass[i] for j in range(2)] for i in DOFS])
+    b = np.array([[res[j].radiation_damping[i] for j in range(2)] for i in DOFS])
+    out = {"A": a, "B": b, "radiation": res[:2]}
+    if with_diffraction:
+        fk = froude_krylov_force(res[2].problem)
+        out["F"] = np.array([res[2].forces[d] + fk[d] for d in DOFS])
+        out["diffraction"] = res[2]
+    return out
+
+
+def haskind_excitation(body, radiation_results) -> np.ndarray:
+    """Zero-speed excitation from the radiation potentials by the Haskind relation (Capytaine's sign).
+
+    F_j = rho int_S (phi_0 dphi_j/dn - phi_j dphi_0/dn) dS, with the incident potential phi_0 of a
+    head-sea wave and the radiation potential phi_j of a unit motion of dof j (dphi_j/dn = -i omega n_j
+    in Capytaine's exp(-i omega t) convention). Follows from Green's theorem applied to phi_j and the
+    diffraction potential; it checks the diffraction solve.
+    """
+    import capytaine as cpt
+    from capytaine.bem.airy_waves import airy_waves_potential, airy_waves_velocity
+
+    r0 = radiation_results[0]
+    pb0 = cpt.DiffractionProblem(body=body, omega=r0.problem.omega, wave_direction=np.pi, rho=RHO, g=G)
+    c, n, a = body.mesh.faces_centers, body.mesh.faces_normals, body.mesh.faces_areas
+    phi0 = airy_waves_potential(c, pb0)
+    dphi0 = np.sum(airy_waves_velocity(c, pb0) * n, axis=1)
+    out = []
+    for r in radiation_results:
+        phij = r.potential[body.hull_mask] if body.lid_mesh is not None else r.potential
+        dphij = r.problem.boundary_condition[body.hull_mask]
+        out.append(RHO * np.sum((phi0 * dphij - phij * dphi0) * a))
+    return np.array(out)
+
+
+def stf_speed_corrections(a0: np.ndarray, b0: np.ndarray, omega_e: np.ndarray, speed_knots: float):
+    """Forward-speed coefficients from zero-speed ones, Salvesen, Tuck and Faltinsen (1970), eqs for A_ij, B_ij.
+
+    With U the speed, omega_e the encounter frequency and the zero-speed coefficients at omega_e
+    (heave 3, pitch 5, pitch bow-down positive as in STF), transom terms neglected:
+    A35 = A35^0 - U B33^0/w^2, B35 = B35^0 + U A33^0, A53 = A53^0 + U B33^0/w^2, B53 = B53^0 - U A33^0,
+    A55 = A55^0 + U^2 A33^0/w^2, B55 = B55^0 + U^2 B33^0/w^2; A33, B33 unchanged.
+    Arrays (n, 2, 2) over omega_e (n,); omega_e = 0 keeps the zero-speed values (no finite limit).
+    """
+    u = speed_knots * KNOT
+    w2 = np.where(omega_e > 0, omega_e, np.inf) ** 2
+    a, b = a0.copy(), b0.copy()
+    a33, b33 = a0[:, 0, 0], b0[:, 0, 0]
+    a[:, 0, 1] += -u * b33 / w2
+    a[:, 1, 0] += u * b33 / w2
+    a[:, 1, 1] += u**2 * a33 / w2
+    b[:, 0, 1] += np.where(omega_e > 0, u * a33, 0.0)
+    b[:, 1, 0] += np.where(omega_e > 0, -u * a33, 0.0)
+    b[:, 1, 1] += u**2 * b33 / w2
+    return a, b
+
+
+def tail(omega: np.ndarray, values: np.ndarray, i_c: int, a_inf: np.ndarray | None) -> np.ndarray:
+    """High-frequency tail above bin ``i_c`` (see the module note): A -> A_inf as omega^-2, B as omega^-4."""
+    out = values.copy()
+    r = omega[i_c] / omega[i_c + 1:]
+    if a_inf is not None:
+        out[i_c + 1:] = a_inf + (values[i_c] - a_inf) * r[:, None, None] ** 2
+    else:
+        out[i_c + 1:] = values[i_c] * r[:, None, None] ** 4
+    return out
+
+
+def _solved_bins(body, omega: np.ndarray, speed_knots: float, stride: int) -> np.ndarray:
+    """Bins solved by Capytaine: omega_e > 0 with encounter wavelength >= 8 panel radii, every stride-th."""
+    lam_min = _MIN_WAVELENGTH_PANELS * float(np.max(body.mesh.faces_radiuses))
+    w_c = np.sqrt(2 * np.pi * G / lam_min)
+    k = np.flatnonzero((omega > 0) & (omega <= w_c))
+    sel = k[::stride]
+    return np.union1d(sel, k[-1:])
+
+
+def _interp_bins(omega: np.ndarray, solved: np.ndarray, values: np.ndarray, upto: int) -> np.ndarray:
+    """Fill bins 1 .. upto from the solved bins (monotone cubic, PCHIP); exact at the solved bins."""
+    from scipy.interpolate import PchipInterpolator
+
+    out = np.zeros((len(omega),) + values.shape[1:], dtype=values.dtype)
+    if len(solved) == upto:
+        out[solved] = values
+        return out
+    fill = np.arange(1, upto + 1)
+    for part in ((np.real, 1.0), (np.imag, 1j)) if np.iscomplexobj(values) else ((np.real, 1.0),):
+        out[fill] = out[fill] + part[1] * PchipInterpolator(omega[solved], part[0](values), axis=0)(omega[fill])
+    return out
+
+
+def _speed_sweep(solver, body, omega, bins, speed, progress, desc):
+    from tqdm.auto import tqdm
+
+    A, B, F, H = [], [], [], []
+    for k in tqdm(bins, desc=desc, disable=not progress, leave=False):
+        r = _solve_bin(solver, body, float(omega[k]), speed)
+        A.append(r["A"]), B.append(r["B"]), F.append(r["F"])
+        if speed == 0:
+            H.append(haskind_excitation(body, r["radiation"]))
+    return np.array(A), np.array(B), np.array(F), (np.array(H) if H else None)
+
+
+def compute(g: hull.Geometry, *, panel_size: float = PANEL_SIZE, stride: int = 1, progress: bool = True,
+            c: np.ndarray | None = None) -> dict:
+    """Solve the database of geometry ``g`` on the encounter grid (numpy arrays, Capytaine's signs).
+
+    ``stride`` > 1 solves every stride-th bin (and the last) and interpolates between them (the
+    --coarse variant). ``c``: the 2x2 hydrostatic stiffness for the omega = 0 excitation.
+    Returns a dict of arrays over (speed, omega, ...) and the solved bins.
+    """
+    import capytaine as cpt
+
+    omega = encounter_grid()
+    body = hull.body(g, panel_size)
+    solver = cpt.BEMSolver()
+    with _quiet_capytaine():
+        bins = _solved_bins(body, omega, 0.0, stride)
+        i_c = int(bins[-1])
+        lim = {w: _solve_bin(solver, body, w, 0.0, with_diffraction=False)["A"] for w in (0.0, np.inf)}
+        sweeps = {s: _speed_sweep(solver, body, omega, bins, s, progress, f"{s:g} kn, {len(bins)} bins")
+                  for s in SPEEDS}
+    out = {"omega": omega, "solved_bins": bins, "i_c": i_c, "A_zero": lim[0.0], "A_inf": lim[np.inf],
+           "nb_faces": int(body.mesh.nb_faces)}
+    A0, B0 = sweeps[0.0][0], sweeps[0.0][1]
+    for name, j in (("A", 0), ("B", 1), ("F", 2)):
+        out[name] = np.stack([_interp_bins(omega, bins, sweeps[s][j], i_c) for s in SPEEDS])
+    out["H"] = _interp_bins(omega, bins, sweeps[0.0][3], i_c)
+    a_stf, b_stf = stf_speed_corrections(A0, B0, omega[bins], SPEEDS[1])
+    out["A_stf"] = np.stack([out["A"][0], _interp_bins(omega, bins, a_stf, i_c)])
+    out["B_stf"] = np.stack([out["B"][0], _interp_bins(omega, bins, b_stf, i_c)])
+    for s in range(len(SPEEDS)):
+        for key in ("A", "A_stf"):
+            out[key][s, 0] = lim[0.0]
+            out[key][s] = tail(omega, out[key][s], i_c, lim[np.inf])
+        for key in ("B", "B_stf"):
+            out[key][s, 0] = 0.0
+            out[key][s] = tail(omega, out[key][s], i_c, None)
+        out["F"][s, 0] = c[:, 0] if c is not None else 0.0     # uniform rise of the water: [C33, C35]
+    out["H"][0] = out["F"][0, 0]
+    return out
+
+
+def _git_commit() -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "HEAD"], cwd=Path(__file__).resolve().parent, capture_output=True,
+                              text=True, timeout=10).stdout.strip() or "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+def _split_complex(z: np.ndarray) -> np.ndarray:
+    return np.stack([z.real, z.imag], axis=-1)
+
+
+def to_dataset(r: dict, craft, g: hull.Geometry, *, panel_size: float, stride: int, seconds: float) -> xr.Dataset:
+    """The database as an xarray Dataset with Capytaine's names; complex values split on ``complex``."""
+    dof, sp, om = list(DOFS), list(SPEEDS), r["omega"]
+    d4 = ("speed_knots", "omega", "influenced_dof", "radiating_dof")
+    var = lambda dims, v, long_name, units: (dims, v, {"long_name": long_name, "units": units})
+    c = _stiffness(craft)
+    m = np.diag([craft["mass"], craft["pitch_inertia"]])
+    ds = xr.Dataset(
+        {
+            "added_mass": var(d4, r["A_stf"], "added mass A_ij (report eqs 1-2)", _UNITS["added_mass"]),
+            "radiation_damping": var(d4, r["B_stf"], "radiation damping B_ij (report eqs 1-2)", _UNITS["radiation_damping"]),
+            "added_mass_capytaine_forward_speed": var(d4, r["A"], "added mass, Capytaine's approximate forward-speed model",
+                                                      _UNITS["added_mass"]),
+            "radiation_damping_capytaine_forward_speed": var(d4, r["B"], "radiation damping, Capytaine's approximate "
+                                                             "forward-speed model", _UNITS["radiation_damping"]),
+            "excitation_force": var(("speed_knots", "omega", "influenced_dof", "complex"), _split_complex(np.conj(r["F"])),
+                                    "wave exciting force and moment per metre of wave amplitude (diffraction + "
+                                    "Froude-Krylov)", _UNITS["excitation_force"]),
+            "excitation_force_haskind": var(("omega", "influenced_dof", "complex"), _split_complex(np.conj(r["H"])),
+                                            "zero-speed excitation from the radiation potentials (Haskind relation)",
+                                            _UNITS["excitation_force"]),
+            "hydrostatic_stiffness": var(("influenced_dof", "radiating_dof"), c, "restoring coefficients C_ij (eqs 1-2)",
+                                         _UNITS["hydrostatic_stiffness"]),
+            "inertia_matrix": var(("influenced_dof", "radiating_dof"), m, "rigid-body inertia: M and I5 about the "
+                                  "reference point", _UNITS["inertia_matrix"]),
+            "added_mass_zero_frequency": var(("influenced_dof", "radiating_dof"), r["A_zero"], "A(0), zero speed",
+                                             _UNITS["added_mass"]),
+            "added_mass_infinite_frequency": var(("influenced_dof", "radiating_dof"), r["A_inf"], "A(inf)",
+                                                 _UNITS["added_mass"]),
+            "solved": var("omega", np.isin(np.arange(len(om)), r["solved_bins"]), "bin solved by Capytaine (else "
+                          "interpolated, limit or tail)", "1"),
+            "wave_omega": var(("speed_knots", "omega"), np.stack([_wave_frequency(om, s) for s in SPEEDS]),
+                              "wave frequency of the head-sea wave met at omega", "rad/s"),
+        },
+        coords={"speed_knots": ("speed_knots", sp, {"units": "knot"}),
+                "omega": ("omega", om, {"units": "rad/s", "long_name": "encounter frequency"}),
+                "influenced_dof": dof, "radiating_dof": dof, "complex": ["re", "im"]},
+    )
+    ds.attrs.update(_attrs(r, g, panel_size=panel_size, stride=stride, seconds=seconds))
+    return ds
+
+
+def _stiffness(craft) -> np.ndarray:
+    c35 = craft["hydrostatics.c35"]
+    return np.array([[craft["hydrostatics.c33"], c35], [c35, craft["hydrostatics.c55"]]])
+
+
+def _attrs(r: dict, g: hull.Geometry, *, panel_size: float, stride: int, seconds: float) -> dict:
+    return {
+        "title": "SWATH 6A (reconstructed) hydrodynamic database, heave and pitch, head seas",
+        "excitation_convention": "complex amplitude F per metre of wave amplitude: load = Re(F exp(+i omega t)) for the "
+                                 "wave elevation Re(exp(+i omega t)) = cos(omega t) at the origin, i.e. |F| sin(omega t "
+                                 "+ arg F) for the wave sin(omega t): arg F is the phase of the report's Appendix A "
+                                 "(numpy's sign; Capytaine's own value is the complex conjugate)",
+        "dof_convention": "Heave up; Pitch a right-handed rotation about +y (y to port) through the origin on the mean "
+                          "free surface: bow-down positive, as the report's theta",
+        "forward_speed_method": "added_mass / radiation_damping at 10 kn: zero-speed 3-D Capytaine coefficients at the "
+                                "encounter frequency with the strip-theory speed terms of Salvesen, Tuck and Faltinsen "
+                                "(1970); *_capytaine_forward_speed: Capytaine's approximate forward-speed model (its "
+                                "B55 turns negative at 10 kn for this hull, so it is kept for comparison only); "
+                                "excitation_force at 10 kn: Capytaine's forward-speed diffraction + Froude-Krylov",
+        "omega_zero_bin": "A(0) of Capytaine at zero speed (rigid free surface), B(0) = 0, excitation [C33, C35]; the "
+                          "U/omega^2 and U^2/omega^2 speed terms have no finite limit and are left out of this bin",
+        "high_frequency_tail": f"bins above omega_solved_max: A = A_inf + (A(omega_c) - A_inf)(omega_c/omega)^2, "
+                               f"B = B(omega_c)(omega_c/omega)^4, excitation 0",
+        "omega_solved_max": float(r["omega"][r["i_c"]]),
+        "d_omega": D_OMEGA, "n_time": N_TIME, "heading_deg": 180.0, "rho": RHO, "g": G,
+        "panel_size_m": panel_size, "nb_faces": r["nb_faces"], "frequency_stride": stride,
+        "geometry": repr(g.as_dict()), "irregular_frequencies": "no lid: the first irregular frequency of the thin "
+                                                                  "struts lies above omega_solved_max",
+        "build_seconds": round(seconds, 1), "swathlib_version": __version__, "git_commit": _git_commit(),
+        "created_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        "capytaine_version": _capytaine_version(), "source": "swathlib.hydro.build_database",
+    }
+
+
+def _capytaine_version() -> str:
+    import capytaine
+    return capytaine.__version__
+
+
+def build_database(out: Path | str | None = None, coarse: bool = False, progress: bool = True,
+                   craft_path: Path | str | None = None) -> Path:
+    """(Re)compute the database of the craft in data/swath6a.toml and write it atomically.
+
+    Full: 1.4 m panels (1,852), every bin up to omega_solved_max (68 bins, to 2.89 rad/s), about
+    4.5 minutes on two cores. ``coarse``: 2.5 m panels, every 4th bin, about 20-30 s; for the drift
+    test (tests/test_hydro_coarse_rebuild.py).
+    ``python -m swathlib hydro [--out PATH] [--coarse]`` calls this.
+    """
+    out = Path(out) if out is not None else HYDRO_PATH
+    craft = craft_mod.load(craft_path)
+    g = craft_mod.geometry(craft)
+    panel, stride = (COARSE_PANEL_SIZE, COARSE_STRIDE) if coarse else (PANEL_SIZE, 1)
+    t0 = time.time()
+    r = compute(g, panel_size=panel, stride=stride, progress=progress, c=_stiffness(craft))
+    ds = to_dataset(r, craft, g, panel_size=panel, stride=stride, seconds=time.time() - t0)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.tmp{os.getpid()}")
+    try:
+        ds.to_netcdf(tmp, engine="h5netcdf")
+        os.replace(tmp, out)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+    return out
+
+
+def load(path: Path | str | None = None) -> xr.Dataset:
+    """The hydrodynamic database (default data/swath6a_hydro.nc) with complex values recombined.
+
+    ``excitation_force`` and ``excitation_force_haskind`` come back complex (see the attribute
+    ``excitation_convention``); every other variable as stored.
+    """
+    path = Path(path) if path is not None else HYDRO_PATH
+    if not path.exists():
+        raise FileNotFoundError(f"{path}: no hydrodynamic database; rebuild it with `python -m swathlib hydro`")
+    with xr.open_dataset(path, engine="h5netcdf") as raw:
+        ds = raw.load()
+    for name in ("excitation_force", "excitation_force_haskind"):
+        attrs = ds[name].attrs
+        ds[name] = ds[name].sel(complex="re") + 1j * ds[name].sel(complex="im")
+        ds[name].attrs.update(attrs)
+    return ds.drop_vars("complex")
+
+
+def natural_frequencies(ds: xr.Dataset, speed_knots: float = 0.0) -> dict:
+    """Uncoupled natural frequencies (rad/s) of heave and pitch: omega = sqrt(C / (M + A(omega))), solved
+    for a fixed point on the frequency grid of the database (report eqs 11 and 14 with B = 0)."""
+    out = {}
+    a = ds.added_mass.sel(speed_knots=speed_knots)
+    for i, dof in enumerate(DOFS):
+        c = float(ds.hydrostatic_stiffness.values[i, i])
+        m = float(ds.inertia_matrix.values[i, i])
+        aii = a.sel(influenced_dof=dof, radiating_dof=dof).values
+        om = ds.omega.values
+        resid = om**2 * (m + aii) - c
+        k = int(np.flatnonzero((resid[1:] > 0) & (resid[:-1] <= 0))[0]) if np.any(resid[1:] > 0) else None
+        out[dof] = float(np.interp(0.0, resid[k:k + 2], om[k:k + 2])) if k is not None else float("nan")
+    return out
+
+
+def main(argv=None) -> int:
+    """``python -m swathlib.hydro [--out PATH] [--coarse]`` (the lead wires ``python -m swathlib hydro``)."""
+    import argparse
+    import sys
+
+    ap = argparse.ArgumentParser(prog="python -m swathlib hydro", description="rebuild the hydrodynamic database")
+    ap.add_argument("--out", default=None, help=f"output file (default {HYDRO_PATH})")
+    ap.add_argument("--coarse", action="store_true", help="coarse mesh and every 4th bin (about 20-30 s)")
+    a = ap.parse_args(argv)
+    try:
+        path = build_database(a.out, coarse=a.coarse, progress=True)
+    except (craft_mod.CraftError, hull.GeometryError, OSError) as e:
+        print(f"swathlib hydro: {e}", file=sys.stderr)
+        return 2
+    print(path)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

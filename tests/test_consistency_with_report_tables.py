@@ -1,0 +1,82 @@
+"""The reconstructed SWATH 6A against the report's tabulated exciting loads (Appendix A).
+
+The stored database's excitation at the tabulated encounter frequencies (every one is a bin of the
+0.0425 rad/s grid) must reproduce the tables within the targets of the reconstruction
+(swathlib.fitting.TARGETS): magnitude rms within 5% of the peak at 0 kn and 10% at 10 kn, phase rms
+within 0.3 rad where the printed magnitude exceeds 20% of its peak. No re-fit: the stored fit result
+and the stored database are checked against each other and against the tables.
+"""
+import os
+
+os.environ.setdefault("CAPYTAINE_CACHE_DIR", os.path.join(os.path.dirname(__file__), "..", ".cache", "capytaine"))
+
+import numpy as np
+import pytest
+
+from swathlib import craft, fitting, hull, hydro
+
+#: Targets that the reconstruction does not meet, with the level it reaches (asserted instead) and why.
+#: (speed, load, quantity) -> (bound, reason)
+NOT_MET = {}
+
+
+@pytest.fixture(scope="module")
+def summary():
+    return fitting.misfit_summary(fitting.database_excitation_at_report(hydro.load()))
+
+
+@pytest.mark.parametrize("speed", [0.0, 10.0])
+@pytest.mark.parametrize("load", ["force", "moment"])
+def test_magnitude_within_target(summary, speed, load):
+    s = summary[speed][load]
+    bound, _ = NOT_MET.get((speed, load, "magnitude"), (fitting.TARGETS["magnitude_rms_pct"][speed], ""))
+    print(f"{speed:g} kn {load}: magnitude rms {s['magnitude_rms_pct']:.2f}% of peak (target {s['magnitude_target_pct']:g}%)")
+    assert s["magnitude_rms_pct"] <= bound
+
+
+@pytest.mark.parametrize("speed", [0.0, 10.0])
+@pytest.mark.parametrize("load", ["force", "moment"])
+def test_phase_within_target(summary, speed, load):
+    s = summary[speed][load]
+    bound, _ = NOT_MET.get((speed, load, "phase"), (fitting.TARGETS["phase_rad"], ""))
+    print(f"{speed:g} kn {load}: phase rms {s['phase_rms_rad']:.3f} rad, max {s['phase_max_rad']:.3f} rad")
+    assert s["phase_rms_rad"] <= bound
+
+
+def test_stored_fit_matches_the_database(summary):
+    """data/craft_fit.json, data/swath6a.toml and data/swath6a_hydro.nc describe the same craft."""
+    fit = fitting.load_fit()
+    ds = hydro.load()
+    g = craft.geometry(craft.load())
+    assert g == hull.Geometry(**fit["geometry"])
+    assert ds.attrs["geometry"] == repr(g.as_dict())
+    for s in (0.0, 10.0):
+        for load in ("force", "moment"):
+            assert summary[s][load]["magnitude_rms_pct"] == pytest.approx(
+                fit["misfit"][str(s)][load]["magnitude_rms_pct"], abs=0.3)
+
+
+def test_misfit_table_layout():
+    w, table = fitting.report_excitation(0.0)
+    t = fitting.misfit_table(table, 0.0)
+    assert t.magnitude_error_pct.shape == (12, 2) and np.allclose(t.magnitude_error_pct, 0)
+    assert not bool(t.phase_counted.sel(load="force").values[0])          # the suspect printed phase
+
+
+def test_fast_model_finds_the_neighbourhood():
+    """The slender-body model (Froude-Krylov + hull inertia) at its own fit reproduces the tables."""
+    fit = fitting.load_fit()
+    g = hull.Geometry(**fit["geometry_fast"])
+    summ = fitting.misfit_summary(fitting.computed_at_report(fitting.fast_excitation, g))
+    for s in (0.0, 10.0):
+        for load in ("force", "moment"):
+            assert summ[s][load]["magnitude_rms_pct"] < fitting.TARGETS["magnitude_rms_pct"][s]
+
+
+def test_phase_convention_long_waves():
+    """Capytaine's conj maps to the report's convention: long-wave heave force ~ rho g A_WP, phase ~ 0,
+    pitch moment phase ~ -pi/2 at 0 kn (report, Appendix A: 1.37e6 N/m and -1.78 rad at 0.3825 rad/s)."""
+    g = craft.geometry(craft.load())
+    f = fitting.capytaine_excitation(g, [0.2], 0.0, panel_size=3.0)[0]
+    assert abs(np.angle(f[0])) < 0.05
+    assert abs(f[0]) == pytest.approx(craft.load()["hydrostatics.c33"], rel=0.25)
