@@ -4,3 +4,8 @@ root: book/01_introduction
 chapters:
   - file: book/03_seaway
   - file: book/06_controller
+  - file: book/08_scenario1
+  - file: book/09_scenario2
+  - file: book/10_scenario3
+  - file: book/11_eqlin_discrepancy
+  - file: book/13_errata

@@ -108,7 +108,7 @@ class Scenario:
 
     def replace(self, **changes) -> "Scenario":
         """A copy with some parameters changed (validated); unknown names are a clear error."""
-        known = {f.name for f in dataclasses.fields(self)}
+        known = {f.name for f in dataclasses.fields(self)} - {"name"}
         unknown = sorted(set(changes) - known)
         if unknown:
             raise ValueError(f"unknown scenario parameter {unknown[0]!r}; known: {', '.join(sorted(known))}")
@@ -388,10 +388,12 @@ def main_run(args) -> list[Path]:
     for scn in chosen:
         ds = run(scn, craft=craft, hydro_ds=hydro_ds)
         path = io.write(ds, out_dir / f"{scn.name}.nc")
+        eq = ds.attrs["eqlin_discrepancy_heave_resonance"]
+        eq_text = ("not run (it cannot take the controller)" if np.isnan(eq)
+                   else f"off by {100 * eq:.1f} % at heave resonance")
         print(f"{scn.name}: NFD ({ds.attrs['nfd_method']}) {ds.attrs['nfd_iterations']} iterations; "
               f"time domain within {100 * ds.attrs['td_nfd_max_amplitude_rel_diff']:.2f} %; "
-              f"equivalent linearization off by {100 * ds.attrs['eqlin_discrepancy_heave_resonance']:.1f} % "
-              f"at heave resonance -> {path}")
+              f"equivalent linearization {eq_text} -> {path}")
         written.append(path)
     return written
 
@@ -462,10 +464,10 @@ def eqlin_experiment(name: str = "scenario3") -> "pandas.DataFrame":
         p = build(scn)
         nfd_amp = abs(solve_nfd(p).X[k, 0])
         row = {"sea": label, "NFD heave (m)": nfd_amp}
-        for method in ("describing_function", "stochastic"):
+        for method, short in (("describing_function", "describing fn."), ("stochastic", "stochastic")):
             el = abs(_eqlin(p, method).X[k, 0])
-            row[f"{method} (m)"] = el
-            row[f"{method} vs NFD (%)"] = 100 * (el - nfd_amp) / nfd_amp
+            row[f"{short} (m)"] = el
+            row[f"{short} vs NFD (%)"] = 100 * (el - nfd_amp) / nfd_amp
         rows.append(row)
     return pd.DataFrame(rows).set_index("sea")
 
