@@ -34,13 +34,13 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import hull
+from . import hull, seaway
 from .constants import G, KNOT, RHO
 from .report import DATA_DIR, SPEEDS_KNOTS, appendix_a
 
 os.environ.setdefault("CAPYTAINE_CACHE_DIR", str(DATA_DIR.parent / ".cache" / "capytaine"))
 
-__all__ = ["wave_frequency", "report_excitation", "fast_excitation", "capytaine_excitation", "misfit_table",
+__all__ = ["report_excitation", "fast_excitation", "capytaine_excitation", "misfit_table",
            "misfit_summary", "TARGETS", "SUSPECT_PHASES", "load_fit", "fit", "FIT_PATH",
            "plot_excitation_vs_report", "excitation_vs_report", "database_excitation_at_report",
            "computed_at_report", "CapytaineModel", "run_fit", "EvaluationBudget"]
@@ -70,19 +70,6 @@ BOUNDS = {"radius": (1.5, 3.5), "length": (50.0, 95.0), "axis_depth": (3.5, 9.0)
           "strut_offset": (-12.0, 12.0), "strut_end_length": (2.0, 15.0), "separation": (12.0, 35.0)}
 
 
-def wave_frequency(omega_e, speed_knots: float) -> np.ndarray:
-    """Wave frequency omega (rad/s) of the head-sea wave met at encounter frequency omega_e.
-
-    Inverts omega_e = omega + omega^2 U0 / g (report notes; head seas, deep water).
-    """
-    w_e = np.asarray(omega_e, dtype=float)
-    u = speed_knots * KNOT
-    if u == 0:
-        return w_e.copy()
-    c = u / G
-    return (-1 + np.sqrt(1 + 4 * c * w_e)) / (2 * c)
-
-
 def report_excitation(speed_knots: float) -> tuple[np.ndarray, np.ndarray]:
     """Appendix A's loads as complex amplitudes: omega_e (n,) and (n, 2) [heave force, pitch moment]."""
     ds = appendix_a(speed_knots)
@@ -110,7 +97,7 @@ def fast_excitation(g: hull.Geometry, omega_e, speed_knots: float, *, rho: float
     ndarray, complex, shape (n, 2): heave force (N/m) and pitch moment (N m/m).
     """
     w_e = np.atleast_1d(np.asarray(omega_e, dtype=float))
-    w = wave_frequency(w_e, speed_knots)
+    w = seaway.wave_frequency(w_e, speed_knots)
     k = w**2 / G
     u = speed_knots * KNOT
     si = hull.section_integrals(g, k)
@@ -140,7 +127,7 @@ def capytaine_excitation(g: hull.Geometry, omega_e, speed_knots: float, *, panel
 
     solver = solver or cpt.BEMSolver()
     body = body or hull.body(g, panel_size)
-    w = wave_frequency(omega_e, speed_knots)
+    w = seaway.wave_frequency(omega_e, speed_knots)
     pbs = [cpt.DiffractionProblem(body=body, omega=float(wi), wave_direction=np.pi,
                                   forward_speed=speed_knots * KNOT, rho=rho, g=G) for wi in np.atleast_1d(w)]
     res = solver.solve_all(pbs, progress_bar=False)

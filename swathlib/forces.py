@@ -43,7 +43,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from swathlib.constants import G, RHO
+from swathlib import seaway
+from swathlib.constants import G, KNOT, RHO
 
 __all__ = [
     "Elements", "Waves", "ViscousForces", "ElementForces",
@@ -264,32 +265,18 @@ class Waves:
         The wave frequency is the positive root of that relation, ``omega = omega_e`` at U0 = 0.
         """
         omega_e = np.atleast_1d(np.asarray(omega_e, dtype=float))
-        if speed > 0:
-            omega = g * (np.sqrt(1.0 + 4.0 * speed * omega_e / g) - 1.0) / (2.0 * speed)
-        else:
-            omega = omega_e
-        return cls(amplitude, omega, omega_e, phase, g)
+        return cls(amplitude, seaway.wave_frequency(omega_e, speed / KNOT), omega_e, phase, g)
 
 
 def _orbital_velocities(waves: Waves | None, x, z, t):
-    """Sum over wave components of the orbital velocities at points (x, z), deep water, head seas.
-
-    ``zeta_X = -a omega e^{kz} sin(phi)``, ``zeta_Z = +a omega e^{kz} cos(phi)``,
-    ``phi = omega_e t + k x + gamma`` (report-notes.md). Returns (u_x, u_z), each
-    (..., n_points, nt), where ``...`` is the batch of wave phases.
-
-    To be unified with :func:`swathlib.seaway.orbital_velocity` once that exists.
-    """
-    x, z, t = (np.asarray(a, dtype=float) for a in (x, z, t))
+    """Orbital velocities (u_x, u_z), each (..., n_points, nt), of the waves at points (x, z):
+    :func:`swathlib.seaway.orbital_velocity` with the waves' own wave frequencies; zero in still water."""
+    x, t = np.atleast_1d(np.asarray(x, dtype=float)), np.atleast_1d(np.asarray(t, dtype=float))
     if waves is None:
         zero = np.zeros((x.size, t.size))
         return zero, zero.copy()
-    k = waves.k[:, None]
-    # complex amplitude of each (wave, point); its real part is zeta_Z, minus its imaginary part zeta_X
-    amp = (waves.amplitude * waves.omega)[:, None] * np.exp(k * z[None, :])
-    amp = amp * np.exp(1j * (k * x[None, :] + waves.phase[..., :, None]))
-    s = np.swapaxes(amp, -1, -2) @ np.exp(1j * waves.omega_e[:, None] * t[None, :])
-    return -s.imag, s.real
+    return seaway.orbital_velocity(t, waves.amplitude, waves.omega_e, waves.phase, x, np.atleast_1d(z),
+                                   omega=waves.omega)
 
 
 # --------------------------------------------------------------------------------------------------

@@ -36,7 +36,6 @@ from __future__ import annotations
 
 import logging
 import os
-import subprocess
 import time
 from contextlib import contextmanager
 from pathlib import Path
@@ -44,7 +43,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import __version__, craft as craft_mod, hull
+from . import __version__, craft as craft_mod, hull, io, seaway
 from .constants import G, KNOT, RHO
 
 os.environ.setdefault("CAPYTAINE_CACHE_DIR", str(Path(__file__).resolve().parent.parent / ".cache" / "capytaine"))
@@ -75,11 +74,6 @@ def encounter_grid() -> np.ndarray:
     return np.arange(N_TIME // 2 + 1) * D_OMEGA
 
 
-def _wave_frequency(omega_e, speed_knots):
-    from .fitting import wave_frequency
-    return wave_frequency(omega_e, speed_knots)
-
-
 @contextmanager
 def _quiet_capytaine():
     lg = logging.getLogger("capytaine")
@@ -97,7 +91,7 @@ def _solve_bin(solver, body, omega_e: float, speed_knots: float, with_diffractio
     from capytaine.bem.airy_waves import froude_krylov_force
 
     u = speed_knots * KNOT
-    w = float(_wave_frequency(omega_e, speed_knots)) if np.isfinite(omega_e) and omega_e > 0 else omega_e
+    w = float(seaway.wave_frequency(omega_e, speed_knots)) if np.isfinite(omega_e) and omega_e > 0 else omega_e
     kw = dict(body=body, omega=w, rho=RHO, g=G)
     if u:
         kw.update(forward_speed=u, wave_direction=np.pi)
@@ -247,14 +241,6 @@ def compute(g: hull.Geometry, *, panel_size: float = PANEL_SIZE, stride: int = 1
     return out
 
 
-def _git_commit() -> str:
-    try:
-        return subprocess.run(["git", "rev-parse", "HEAD"], cwd=Path(__file__).resolve().parent, capture_output=True,
-                              text=True, timeout=10).stdout.strip() or "unknown"
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-
-
 def _split_complex(z: np.ndarray) -> np.ndarray:
     return np.stack([z.real, z.imag], axis=-1)
 
@@ -290,7 +276,7 @@ def to_dataset(r: dict, craft, g: hull.Geometry, *, panel_size: float, stride: i
                                                  _UNITS["added_mass"]),
             "solved": var("omega", np.isin(np.arange(len(om)), r["solved_bins"]), "bin solved by Capytaine (else "
                           "interpolated, limit or tail)", "1"),
-            "wave_omega": var(("speed_knots", "omega"), np.stack([_wave_frequency(om, s) for s in SPEEDS]),
+            "wave_omega": var(("speed_knots", "omega"), np.stack([seaway.wave_frequency(om, s) for s in SPEEDS]),
                               "wave frequency of the head-sea wave met at omega", "rad/s"),
         },
         coords={"speed_knots": ("speed_knots", sp, {"units": "knot"}),
@@ -329,7 +315,7 @@ def _attrs(r: dict, g: hull.Geometry, *, panel_size: float, stride: int, seconds
         "panel_size_m": panel_size, "nb_faces": r["nb_faces"], "frequency_stride": stride,
         "geometry": repr(g.as_dict()), "irregular_frequencies": "no lid: the first irregular frequency of the thin "
                                                                   "struts lies above omega_solved_max",
-        "build_seconds": round(seconds, 1), "swathlib_version": __version__, "git_commit": _git_commit(),
+        "build_seconds": round(seconds, 1), "swathlib_version": __version__, "git_commit": io.git_commit(),
         "created_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         "capytaine_version": _capytaine_version(), "source": "swathlib.hydro.build_database",
     }
@@ -356,15 +342,7 @@ def build_database(out: Path | str | None = None, coarse: bool = False, progress
     t0 = time.time()
     r = compute(g, panel_size=panel, stride=stride, progress=progress, c=_stiffness(craft))
     ds = to_dataset(r, craft, g, panel_size=panel, stride=stride, seconds=time.time() - t0)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp{os.getpid()}")
-    try:
-        ds.to_netcdf(tmp, engine="h5netcdf")
-        os.replace(tmp, out)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-    return out
+    return io.write(ds, out)
 
 
 def load(path: Path | str | None = None) -> xr.Dataset:
@@ -376,13 +354,7 @@ def load(path: Path | str | None = None) -> xr.Dataset:
     path = Path(path) if path is not None else HYDRO_PATH
     if not path.exists():
         raise FileNotFoundError(f"{path}: no hydrodynamic database; rebuild it with `python -m swathlib hydro`")
-    with xr.open_dataset(path, engine="h5netcdf") as raw:
-        ds = raw.load()
-    for name in ("excitation_force", "excitation_force_haskind"):
-        attrs = ds[name].attrs
-        ds[name] = ds[name].sel(complex="re") + 1j * ds[name].sel(complex="im")
-        ds[name].attrs.update(attrs)
-    return ds.drop_vars("complex")
+    return io.read(path)
 
 
 def natural_frequencies(ds: xr.Dataset, speed_knots: float = 0.0) -> dict:

@@ -203,19 +203,40 @@ def elevation(t, amplitude, omega_e, phase, x: float = 0.0, speed_knots: float =
     return np.sum(np.asarray(amplitude)[..., :, None] * np.sin(arg), axis=-2)
 
 
-def orbital_velocity(t, amplitude, omega_e, phase, x: float = 0.0, z: float = 0.0,
-                     speed_knots: float = 0.0, heading_deg: float = 180.0):
-    """Wave orbital velocity (u_x, u_z) at (x, z) in the moving frame, m/s (deep water, linear waves).
+def orbital_velocity(t, amplitude, omega_e, phase, x=0.0, z=0.0, speed_knots: float = 0.0,
+                     heading_deg: float = 180.0, *, omega=None):
+    """Wave orbital velocity (u_x, u_z) at points (x, z) of the moving frame, m/s (deep water, linear waves).
 
     For a head-sea component ``zeta = a sin(omega_e t + k x + gamma)`` (report-notes):
     ``u_x = -a omega e^{kz} sin(...)``, ``u_z = +a omega e^{kz} cos(...)`` with the *wave* frequency
-    omega in the magnitude and ``k = omega^2 / g``. Returns two arrays of shape (..., nt).
+    omega in the magnitude and ``k = omega^2 / g``; summed over the components.
+
+    Parameters
+    ----------
+    t : (nt,) times, s.
+    amplitude, omega_e : (m,) wave amplitudes (m) and encounter frequencies (rad/s).
+    phase : (..., m) random phases, rad; leading axes are a batch of realisations.
+    x, z : float or (p,) arrays
+        Points, m (z <= 0, below the mean free surface).
+    speed_knots, heading_deg : the craft's speed and the seaway heading (180 = head seas).
+    omega : (m,) optional wave frequencies, rad/s (default: from omega_e, speed and heading).
+
+    Returns
+    -------
+    u_x, u_z : (..., nt) for a scalar point, (..., p, nt) for arrays of points.
     """
-    if z > 0:
+    xs, zs = np.atleast_1d(np.asarray(x, dtype=float)), np.atleast_1d(np.asarray(z, dtype=float))
+    if np.any(zs > 0):
         raise ValueError(f"z must be <= 0 (below the mean free surface), got {z!r}")
-    arg, w, k = _phase_arg(t, x, amplitude, omega_e, phase, speed_knots, heading_deg)
-    mag = (np.asarray(amplitude) * w * np.exp(k * z))[..., :, None]
-    cb = -math.cos(math.radians(heading_deg))   # +1 in head seas: the horizontal velocity along the crest's motion
-    ux = -cb * np.sum(mag * np.sin(arg), axis=-2)
-    uz = np.sum(mag * np.cos(arg), axis=-2)
+    we = np.atleast_1d(np.asarray(omega_e, dtype=float))
+    w = wave_frequency(we, speed_knots, heading_deg) if omega is None else np.atleast_1d(np.asarray(omega, float))
+    k = (w**2 / G)[:, None]
+    cb = -math.cos(math.radians(heading_deg))      # +1 in head seas: the crests move towards -x
+    # complex amplitude of each (wave, point): u_z is the real part of the sum, u_x is -cb times its imaginary part
+    amp = (np.asarray(amplitude, dtype=float) * w)[:, None] * np.exp(k * zs[None, :])
+    amp = amp * np.exp(1j * (cb * k * xs[None, :] + np.asarray(phase, dtype=float)[..., :, None]))
+    total = np.swapaxes(amp, -1, -2) @ np.exp(1j * we[:, None] * np.atleast_1d(np.asarray(t, float))[None, :])
+    ux, uz = -cb * total.imag, total.real
+    if np.ndim(x) == 0 and np.ndim(z) == 0:
+        return ux[..., 0, :], uz[..., 0, :]
     return ux, uz
