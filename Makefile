@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.swathlib-installed
 VENDOR := book/_vendor/.stamp
 export CAPYTAINE_CACHE_DIR ?= $(CURDIR)/.cache/capytaine
-export MPLBACKEND ?= Agg
+
 
 .PHONY: book test setup chromium clean
 

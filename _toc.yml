@@ -2,8 +2,12 @@
 format: jb-book
 root: book/01_introduction
 chapters:
+  - file: book/02_equations_of_motion
   - file: book/03_seaway
+  - file: book/04_craft
+  - file: book/05_nonlinear_forces
   - file: book/06_controller
+  - file: book/07_nfd
   - file: book/08_scenario1
   - file: book/09_scenario2
   - file: book/10_scenario3

@@ -313,7 +313,7 @@ def relative_velocity(x, speed, z0_dot, theta, theta_dot, zeta_x_dot=0.0, zeta_z
     c, s = np.cos(theta), np.sin(theta)
     u_x = zeta_x_dot - speed
     u_z = zeta_z_dot - z0_dot
-    v_axial = u_x * c + u_z * s
+    v_axial = u_x * c - u_z * s     # eq 24: ... + Z0' sin(theta) - zeta_Z' sin(theta)
     v_normal = u_x * s + u_z * c + np.asarray(x) * theta_dot
     return v_axial, v_normal
 

@@ -357,6 +357,34 @@ def load(path: Path | str | None = None) -> xr.Dataset:
     return io.read(path)
 
 
+def at_speed(ds, speed_knots: float):
+    """The database's radiation coefficients at ``speed_knots``, as a one-speed dataset.
+
+    0 and 10 kn are the stored values. Any other speed is computed the way the database computes its
+    10 kn entry (:mod:`swathlib.hydro`): the zero-speed coefficients at the encounter frequency with the
+    Salvesen-Tuck-Faltinsen speed terms (:func:`swathlib.stf_speed_corrections`, polynomial in U0)
+    and the database's high-frequency tail above ``omega_solved_max``. It is the database's own model
+    evaluated at another speed, not an interpolation between 0 and 10 kn.
+    """
+    s = float(speed_knots)
+    if s in [float(v) for v in ds.speed_knots.values]:
+        return ds.sel(speed_knots=[s])
+    dims = ("speed_knots", "omega", "influenced_dof", "radiating_dof")
+    base = ds.sel(speed_knots=[0.0])
+    om = ds.omega.values
+    a, b = stf_speed_corrections(base.added_mass.transpose(*dims).values[0],
+                                       base.radiation_damping.transpose(*dims).values[0], om, s)
+    if "omega_solved_max" in ds.attrs and "added_mass_infinite_frequency" in ds:
+        i_c = int(np.argmin(np.abs(om - float(ds.attrs["omega_solved_max"]))))
+        if i_c < om.size - 1:
+            a = tail(om, a, i_c, ds.added_mass_infinite_frequency.values)
+            b = tail(om, b, i_c, None)
+    out = base.assign_coords(speed_knots=[s])
+    out["added_mass"] = (dims, a[None])
+    out["radiation_damping"] = (dims, b[None])
+    return out
+
+
 def natural_frequencies(ds: xr.Dataset, speed_knots: float = 0.0) -> dict:
     """Uncoupled natural frequencies (rad/s) of heave and pitch: omega = sqrt(C / (M + A(omega))), solved
     for a fixed point on the frequency grid of the database (report eqs 11 and 14 with B = 0)."""

@@ -514,3 +514,500 @@ def fig13_heave_with_and_without_controller(s1, s2):
            title="Figure 13: one cycle of heave displacement with and without controller")
     ax.legend(fontsize=8)
     return fig
+
+
+# --------------------------------------------------------------------------------------------------
+# The theory chapters of the book: equations of motion (eqs 1-15), nonlinear forces (eqs 16-27) and
+# the NFD solver (eqs 28-33). Every function takes the library's own objects (a hydrodynamic database,
+# a scenario Problem and an NFD result, duck-typed) and returns a Figure.
+# --------------------------------------------------------------------------------------------------
+
+__all__ += ["transfer_functions", "angle_of_attack_printed_vs_used", "lift_drag_laws", "force_along_hull",
+            "damping_comparison", "loop_gain_by_frequency", "convergence_histories", "nfd_spectrum"]
+
+_H_PANELS = (((0, 0), "H33", "m/N"), ((0, 1), "H35", "m/(N m)"), ((1, 0), "H53", "rad/N"), ((1, 1), "H55", "rad/(N m)"))
+
+
+def transfer_functions(ds, speeds=(0.0, 10.0), *, reference=(), omega_max: float = 2.0, convention: str = "report"):
+    """|H| and phase of H33, H35, H53, H55 (eqs 7-10) against encounter frequency, one line per speed.
+
+    ``ds`` is the hydrodynamic database (:func:`swathlib.hydro.load`). Speeds other than the stored 0 and
+    10 kn use the database's own forward-speed model at that speed (see :func:`swathlib.hydro.at_speed`);
+    ``reference`` speeds are drawn thin and grey for comparison (e.g. the stored ones under a slider).
+    Dotted and dash-dotted lines: the uncoupled heave and pitch natural frequencies
+    (:func:`swathlib.hydro.natural_frequencies`). ``convention``: ``'report'`` (eqs 7-10, e^{-j omega t})
+    or ``'numpy'`` (the conjugate, e^{+i omega t}): the magnitudes agree, the phases change sign.
+    """
+    from . import hydro, linear
+
+    fig, axes = plt.subplots(2, 4, figsize=(12, 5.2), sharex=True, layout="constrained")
+    om = ds.omega.values
+    keep = (om > 0) & (om <= omega_max)
+    curves = [(s, True) for s in reference] + [(s, False) for s in speeds]
+    for n, (s, is_ref) in enumerate(curves):
+        one = hydro.at_speed(ds, s)
+        H = linear.transfer_matrix(linear.Coefficients.from_hydro(one, float(s)), convention)
+        wn = hydro.natural_frequencies(one, float(s))
+        stored = float(s) in [float(v) for v in ds.speed_knots.values]
+        color = "0.6" if is_ref else f"C{n - len(reference)}"
+        style = dict(color=color, lw=0.9 if is_ref else 1.6, ls=("--", ":", "-.")[n % 3] if is_ref else "-")
+        label = f"{s:g} kn" + ("" if stored else " (STF speed terms)") + (" (reference)" if is_ref else "")
+        for col, ((i, j), name, unit) in enumerate(_H_PANELS):
+            axes[0, col].semilogy(om[keep], np.abs(H[keep, i, j]), label=label, **style)
+            axes[1, col].plot(om[keep], np.degrees(np.angle(H[keep, i, j])), **style)
+            for row in (0, 1):
+                if not is_ref:
+                    axes[row, col].axvline(wn["Heave"], color=color, lw=0.8, ls=":")
+                    axes[row, col].axvline(wn["Pitch"], color=color, lw=0.8, ls="-.")
+        if not is_ref:
+            axes[0, 0].plot([], [], color=color, lw=0.8, ls=":", label=f"ω_n heave {wn['Heave']:.3f} rad/s")
+            axes[0, 0].plot([], [], color=color, lw=0.8, ls="-.", label=f"ω_n pitch {wn['Pitch']:.3f} rad/s")
+    for col, ((i, j), name, unit) in enumerate(_H_PANELS):
+        axes[0, col].set(title=f"|{name}| ({unit})", ylabel=f"|{name}| ({unit})")
+        axes[1, col].set(ylabel=f"phase of {name} (deg)", xlabel="encounter frequency ω (rad/s)",
+                         ylim=(-190, 190), yticks=[-180, -90, 0, 90, 180])
+    axes[0, 0].legend(fontsize=7, loc="lower left")
+    sign = "e^{-jωt}, eqs 7-10" if convention == "report" else "e^{+iωt}, numpy"
+    fig.suptitle(f"Transfer functions of the reconstructed SWATH 6A ({sign} convention)", fontsize=11)
+    return fig
+
+
+def angle_of_attack_printed_vs_used(speed_knots: float = 10.0, v_normal_max: float = 2.0):
+    """The angle of attack and the lift it gives, as printed (eqs 21, 27) and as swathlib uses it.
+
+    Steady forward motion at ``speed_knots``: the axial velocity is V1 = V3 = -U0 and the normal one
+    V2 = V4 is swept. Printed: eq. 21 ``tan^-1(V2/V1)`` and eq. 27 ``tan^-1(V3/V4)``, and eq. 27 with the
+    typo corrected, ``tan^-1(V4/V3)`` (the form of eq. 21). Used: ``atan2(V_normal, -V_axial)``
+    (:func:`swathlib.forces.angle_of_attack`). Middle and right: the hull-section lift of eq. 16 and the
+    fin lift of eq. 22 per unit area with each angle. A damping force has the sign of V_normal (water
+    moving up past the element pushes it up, against the element's downward motion).
+    """
+    from . import forces
+    from .constants import KNOT, RHO
+
+    u0 = speed_knots * KNOT
+    vn = np.linspace(-v_normal_max, v_normal_max, 801)
+    va = np.full_like(vn, -u0)
+    v2 = va**2 + vn**2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        printed = {"eq 21 as printed, tan⁻¹(V2/V1)": np.arctan(vn / va),
+                   "eq 27 as printed, tan⁻¹(V3/V4)": np.arctan(va / vn),
+                   "eq 27 corrected, tan⁻¹(V4/V3)": np.arctan(vn / va)}
+    used = forces.angle_of_attack(va, vn)
+    fig, (ax1, ax2, ax3) = plt.subplots(1, 3, figsize=(12, 3.8), layout="constrained")
+    for (label, a), style in zip(printed.items(), ("C3-", "C1-", "C3:")):
+        ax1.plot(vn, np.degrees(a), style, lw=2.4 if "21" in label else 1.2, label=label)
+    ax1.plot(vn, np.degrees(used), "k-", lw=1.2, label="used: atan2(V_normal, −V_axial)")
+    ax1.set(xlabel="normal velocity V2 = V4 (m/s)", ylabel="angle of attack α (deg)",
+            title=f"α at U0 = {speed_knots:g} kn (V1 = V3 = −U0)")
+    ax1.legend(fontsize=7)
+    hull_used, _ = forces.hull_section_forces(va, vn, 1.0)
+    a21 = printed["eq 21 as printed, tan⁻¹(V2/V1)"]
+    ax2.plot(vn, 0.5 * RHO * v2 * 0.07 * np.sin(a21) * np.abs(np.cos(a21)), "C3-", label="eq 21 as printed: anti-damping")
+    ax2.plot(vn, hull_used, "k-", label="used: damping")
+    ax2.set(xlabel="normal velocity V2 (m/s)", ylabel="lift per unit area L_BM / A_PBM (N/m²)",
+            title="hull section, eq. 16 (a0 = 0.07)")
+    ax2.legend(fontsize=7)
+    fin_used, _ = forces.fin_forces(va, vn, 1.0, 4.38)
+    for (label, a), style in zip(list(printed.items())[1:], ("C1-", "C3:")):
+        ax3.plot(vn, 0.5 * RHO * v2 * 4.38 * np.sin(a), style, label=label)
+    ax3.plot(vn, fin_used, "k-", label="used: damping")
+    ax3.set(xlabel="normal velocity V4 (m/s)", ylabel="lift per unit area L_FR / A_FR (N/m²)",
+            title="forward fin, eq. 22 (C_Lα = 4.38)")
+    ax3.legend(fontsize=7)
+    for ax in (ax1, ax2, ax3):
+        ax.axhline(0, color="0.7", lw=0.6)
+        ax.axvline(0, color="0.7", lw=0.6)
+    return fig
+
+
+def _element_angles(problem, result):
+    """Angle of attack (rad) at every element over the period of an NFD solution, (n_elements, nt).
+
+    Relative velocities of eqs 18-19 (reconstructed) and 24-25 with the wave orbital velocities of
+    :func:`swathlib.seaway.orbital_velocity` at each element; the fin deflection is not included.
+    """
+    from . import forces, seaway
+    from .constants import KNOT
+
+    model = problem.force
+    el, w, t = model.elements, model.waves, model.t
+    kn = model.speed / KNOT
+    ux, uz = np.zeros((len(el), t.size)), np.zeros((len(el), t.size))
+    if w is not None:
+        for e in range(len(el)):
+            ux[e], uz[e] = seaway.orbital_velocity(t, w.amplitude, w.omega_e, w.phase, float(el.x[e]), float(el.z[e]), kn)
+    x, v = np.asarray(result.x), np.asarray(result.v)
+    va, vn = forces.relative_velocity(el.x[:, None], model.speed, v[0], x[1], v[1], ux, uz)
+    return forces.angle_of_attack(va, vn)
+
+
+def lift_drag_laws(cases=None):
+    """Lift and cross-flow drag against the angle of attack (eqs 16-17, 22-23), per unit ``1/2 rho V^2 A``.
+
+    Left: a hull section (a0 = 0.07, C_DBM = 0.5); right: the fins (C_LFRα = 4.38 forward, 3.4 aft,
+    C_DFR = 1.2); the report's coefficients. ``cases`` (label -> (problem, nfd_result)) adds a lower row:
+    the distribution of the angle of attack met over the period at the hull sections and at the fins
+    (:func:`_element_angles`), i.e. where on these curves the craft works.
+    """
+    alpha = np.linspace(-180, 180, 721)
+    a = np.radians(alpha)
+    rows = 1 if not cases else 2
+    fig, axes = plt.subplots(rows, 2, figsize=(10, 3.6 * rows), layout="constrained", squeeze=False, sharex="col")
+    ax1, ax2 = axes[0]
+    ax1.plot(alpha, 0.07 * np.sin(a) * np.abs(np.cos(a)), "C0", label="lift, eq. 16: a0 sin α |cos α|")
+    ax1.plot(alpha, 0.5 * np.sin(a) * np.abs(np.sin(a)), "C1", label="drag, eq. 17: C_D sin α |sin α|")
+    ax1.set(ylabel="force / (½ρV²A)", title="hull section M")
+    ax2.plot(alpha, 4.38 * np.sin(a), "C0", label="lift, eq. 22: C_Lα sin α, forward fins")
+    ax2.plot(alpha, 3.4 * np.sin(a), "C0--", label="lift, eq. 22: aft fins")
+    ax2.plot(alpha, 4.38 * a, "C0:", lw=0.8, label="C_Lα α (small angle)")
+    ax2.plot(alpha, 1.2 * np.sin(a) * np.abs(np.sin(a)), "C1", label="drag, eq. 23: C_D sin α |sin α|")
+    ax2.set(ylabel="force / (½ρV²A)", title="fin R", ylim=(-5, 5))
+    for ax in (ax1, ax2):
+        ax.axhline(0, color="0.7", lw=0.6)
+        ax.set_xticks(np.arange(-180, 181, 45))
+        ax.legend(fontsize=7)
+    if cases:
+        bins = np.linspace(-180, 180, 73)
+        for n, (label, (problem, result)) in enumerate(cases.items()):
+            ang = np.degrees(_element_angles(problem, result))
+            fin = problem.force.elements.is_fin
+            for ax, sel in ((axes[1, 0], ~fin), (axes[1, 1], fin)):
+                ax.hist(ang[sel].ravel(), bins=bins, density=True, histtype="step", color=f"C{n + 2}", lw=1.4,
+                        label=f"{label}: {np.mean(np.abs(ang[sel]) < 10) * 100:.0f} % within ±10°")
+        for ax, what in ((axes[1, 0], "hull sections"), (axes[1, 1], "fins")):
+            ax.set(xlabel="angle of attack α (deg)", ylabel="probability density (1/deg)", yscale="log",
+                   title=f"angles met over the period at the {what}")
+            ax.legend(fontsize=7)
+    else:
+        for ax in (ax1, ax2):
+            ax.set_xlabel("angle of attack α (deg)")
+    return fig
+
+
+def force_along_hull(problem, result, speed_knots=None, *, ylim=None, bar_limits=None):
+    """Where along the craft the viscous force comes from: rms over the period, element by element.
+
+    The force model of ``problem`` (eqs 16-27, :meth:`swathlib.forces.ViscousForces.breakdown`) on the
+    motion of the NFD ``result``. ``speed_knots`` evaluates the same elements, waves and motion at another
+    forward speed U0 (only U0 in eqs 18-19, 24-25 changes; the zero-speed rule of the fins applies at 0).
+    Left: rms vertical lift, drag and their sum per hull section (both hulls at one x) and per fin pair.
+    Right: rms of the heave force and of the pitch moment of each group (lift, drag; hulls, fins) and of all.
+    ``ylim`` (kN) and ``bar_limits`` (kN, MN m) fix the axes, e.g. for the frames of a slider.
+    """
+    from . import forces
+    from .constants import KNOT
+
+    model = problem.force
+    if speed_knots is not None:
+        model = forces.ViscousForces(model.elements, model.waves, float(speed_knots) * KNOT, model.t)
+    kn = model.speed / KNOT
+    el = model.elements
+    b = model.breakdown(model.t, result.x, result.v)
+    rms = lambda y: np.sqrt(np.mean(np.asarray(y) ** 2, axis=-1))   # noqa: E731
+    fig, (ax1, ax2, ax3) = plt.subplots(1, 3, figsize=(12, 3.9), layout="constrained", width_ratios=(2.2, 1, 1))
+    for sel, marker, what in ((~el.is_fin, ".", "hull sections (both hulls)"), (el.is_fin, "o", "fins (pair)")):
+        xs = np.unique(np.round(el.x[sel], 6))
+        group = lambda f: np.array([f[sel][np.isclose(el.x[sel], x)].sum(axis=0) for x in xs])   # noqa: E731
+        for part, color, name in ((b.lift, "C0", "lift"), (b.drag, "C1", "drag"), (b.total, "k", "lift + drag")):
+            y = rms(group(part))
+            ls = "-" if marker == "." else "none"
+            ax1.plot(xs, np.where(y > 0, y, np.nan) / 1e3, marker=marker, ls=ls, color=color, ms=4 if ls == "-" else 7,
+                     mfc="none" if name == "drag" else color, label=f"{name}, {what}")
+    ax1.set(xlabel="x along the craft (m, bow +)", ylabel="rms vertical force (kN)", yscale="log",
+            title=f"viscous force along the craft, U0 = {kn:g} kn")
+    if ylim is not None:
+        ax1.set_ylim(*ylim)
+    ax1.legend(fontsize=6.5, ncol=2, loc="lower center")
+    labels, heave, pitch = [], [], []
+    for sel, where in ((~el.is_fin, "hulls"), (el.is_fin, "fins")):
+        for part, what in ((b.lift, "lift"), (b.drag, "drag")):
+            labels.append(f"{where} {what}")
+            heave.append(rms(part[sel].sum(axis=0)))
+            pitch.append(rms(-(el.x[sel, None] * part[sel]).sum(axis=0)))
+    labels.append("all")
+    heave.append(rms(b.total.sum(axis=0)))
+    pitch.append(rms(-(el.x[:, None] * b.total).sum(axis=0)))
+    colors = ["C0", "C1", "C0", "C1", "k"]
+    ax2.barh(labels, np.array(heave) / 1e3, color=colors, hatch=["", "", "//", "//", ""], alpha=0.8)
+    ax2.set(xlabel="rms heave force (kN)", title="heave force F_NL")
+    ax3.barh(labels, np.array(pitch) / 1e6, color=colors, hatch=["", "", "//", "//", ""], alpha=0.8)
+    ax3.set(xlabel="rms pitch moment (MN m)", title="pitch moment T_NL")
+    ax3.set_yticklabels([])
+    if bar_limits is not None:
+        ax2.set_xlim(0, bar_limits[0])
+        ax3.set_xlim(0, bar_limits[1])
+    return fig
+
+
+def _linear_motion(problem):
+    """The report's first motion vector H F_EXT (eq. 33 with F_NL = 0), (n, 2)."""
+    return np.einsum("...nij,...nj->...ni", problem.H, problem.f_ext)
+
+
+def damping_comparison(problem, result=None, omega_max: float = 2.0):
+    """Radiation damping B33, B55 against the linear damping of the viscous forces.
+
+    Lines: the radiation damping of the hydrodynamic database on the FFT bins (eqs 1-2). Horizontal:
+    the small-angle lift damping of :func:`swathlib.forces.small_angle_damping` (zero at 0 kn) and the
+    damping of all viscous forces linearized about the motion (``-d<f>/dv`` of
+    :func:`swathlib.nfd.tangent_linearization`, at the NFD ``result`` or at H F_EXT). The legend gives their
+    ratio to the radiation damping at the peak of |H33| and |H55|, roughly the loop gain of eq. 33 there.
+    """
+    from . import forces, nfd
+    from .constants import KNOT
+
+    c, el = problem.coefficients, problem.force.elements
+    speed = problem.force.speed
+    om = c.omega
+    X = _linear_motion(problem) if result is None else result.X
+    G = nfd.tangent_linearization(om, problem.force, X)
+    b_tan = -G[1].imag / om[1]                               # G = Jx + i omega Jv: Jv = Im G / omega
+    b_lift = forces.small_angle_damping(el, speed)
+    keep = (om > 0) & (om <= omega_max)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), layout="constrained")
+    for ax, i, name, unit in ((axes[0], 0, "B33", "N s/m"), (axes[1], 1, "B55", "N m s/rad")):
+        k = int(np.argmax(np.abs(problem.H[1:, i, i]))) + 1
+        brad = c.damping[k, i, i]
+        ax.semilogy(om[keep], np.abs(c.damping[keep, i, i]), "C0", label=f"radiation {name}(ω), database")
+        ax.axvline(om[k], color="0.6", ls=":", lw=0.8)
+        ax.axhline(b_tan[i, i], color="C3", label=f"all viscous forces, linearized: {b_tan[i, i] / brad:.3g} × radiation")
+        if b_lift[i, i] > 0:
+            ax.axhline(b_lift[i, i], color="C2", ls="--",
+                       label=f"small-angle lift (eqs 16, 22): {b_lift[i, i] / brad:.3g} × radiation")
+        ax.set(xlabel="encounter frequency ω (rad/s)", ylabel=f"{name} ({unit})",
+               title=f"{name}; ratios at the peak of |H{name[1:]}| (ω = {om[k]:.3f} rad/s)")
+        ax.legend(fontsize=7)
+    fig.suptitle(f"Linear damping at U0 = {speed / KNOT:.3g} kn", fontsize=10)
+    return fig
+
+
+def loop_gain_by_frequency(cases, omega_max: float = 3.0):
+    """Per-bin loop gain of the plain iteration (eq. 33): the spectral radius of H(ω) G(ω).
+
+    ``cases``: label -> (problem, X), X the motion (n, 2) about which the force is linearized
+    (:func:`swathlib.nfd.tangent_linearization`), e.g. an NFD solution's ``X``. Dashed: the small-angle
+    lift alone (:func:`swathlib.forces.small_angle_force_matrix`), where it is not zero. Dots: the wave
+    bins. Eq. 33 can converge only where the curve is below 1 (:func:`swathlib.nfd.loop_gain` is the
+    maximum).
+    """
+    from . import forces, nfd
+
+    fig, ax = plt.subplots(figsize=(8, 3.8), layout="constrained")
+    for n, (label, (problem, X)) in enumerate(cases.items()):
+        om = problem.grid.omega
+        keep = om <= omega_max
+        G = nfd.tangent_linearization(om, problem.force, X)
+        rho = np.abs(np.linalg.eigvals(problem.H @ G)).max(axis=-1)
+        line, = ax.semilogy(om[keep], rho[keep], color=f"C{n}",
+                            label=f"{label}: tangent, max {nfd.loop_gain(problem.H, G):.3g}")
+        wave = np.abs(problem.wave) > 0
+        ax.plot(om[wave & keep], rho[wave & keep], "o", color=line.get_color(), ms=3.5)
+        Gs = forces.small_angle_force_matrix(problem.force.elements, problem.force.speed, om)
+        if np.any(Gs != 0):
+            rs = np.abs(np.linalg.eigvals(problem.H @ Gs)).max(axis=-1)
+            ax.semilogy(om[keep], rs[keep], "--", color=line.get_color(), lw=1,
+                        label=f"{label}: small-angle lift only, max {rs.max():.3g}")
+    ax.axhline(1, color="k", lw=0.8)
+    ax.text(omega_max, 1.1, "eq. 33 converges only below 1 ", ha="right", va="bottom", fontsize=8)
+    ax.plot([], [], "o", color="0.4", ms=3.5, label="wave bins")
+    ax.set(xlabel="encounter frequency ω (rad/s)", ylabel="spectral radius of H(ω) G(ω)",
+           title="Loop gain of the plain iteration (eq. 33), force linearized per bin")
+    ax.legend(fontsize=7)
+    return fig
+
+
+def _plain_iteration_growth(problem, n_max: int = 12):
+    """||X^N|| per DOF of eq. 33 iterated as printed from H F_EXT, until it overflows: (m, 2)."""
+    from .spectral import to_freq, to_time
+
+    om, H, f_ext, force = problem.grid.omega, problem.H, problem.f_ext, problem.force
+    n_time, X, norms = 2 * (om.size - 1), _linear_motion(problem), []
+    t = np.arange(n_time) * (2 * np.pi / om[1] / n_time)
+    with np.errstate(all="ignore"):
+        for _ in range(n_max):
+            norms.append(np.linalg.norm(X, axis=0))
+            if not np.all(np.isfinite(norms[-1])) or norms[-1].max() > 1e30:
+                break
+            x, v = to_time(X.T, n_time), to_time((1j * om[:, None] * X).T, n_time)
+            X = np.einsum("nij,nj->ni", H, f_ext + to_freq(force(t, x, v)).T)    # eq. 33
+    return np.array(norms)
+
+
+def convergence_histories(cases, methods=None, tol: float = 1e-8, *, split_fixed_point: bool = True):
+    """Residual history of every NFD method on each problem, and how the plain iteration fails.
+
+    ``cases``: label -> problem (``grid``, ``H``, ``f_ext``, ``force``, as :func:`swathlib.scenarios.build`
+    makes). Top row: the residual of eq. 28 (:func:`swathlib.nfd.residual_norm`) per iteration of each
+    method of :func:`swathlib.nfd.solve`; a cross marks where a method raised
+    :class:`swathlib.nfd.ConvergenceError`. With ``split_fixed_point`` also the plain iteration of the
+    split form, ``method='fixed_point'`` with ``G`` the tangent linearization at H F_EXT. The legend gives
+    iterations and calls of the force. Bottom row: ``||X^N||`` of eq. 33 iterated as printed, relative to
+    the first iterate, per DOF, until it overflows.
+    """
+    from . import nfd
+
+    methods = nfd.METHODS if methods is None else methods
+    fig, axes = plt.subplots(2, len(cases), figsize=(5.6 * len(cases), 7), layout="constrained", squeeze=False,
+                             height_ratios=(1.6, 1))
+    for col, (label, p) in enumerate(cases.items()):
+        ax = axes[0, col]
+        runs = [(m, m, None) for m in methods]
+        if split_fixed_point:
+            G = nfd.tangent_linearization(p.grid.omega, p.force, _linear_motion(p))
+            runs.append(("fixed_point with the split G", "fixed_point", G))
+        for n, (name, m, G) in enumerate(runs):
+            try:
+                r = nfd.solve(p.grid.omega, p.H, p.f_ext, p.force, method=m, G=G, tol=tol)
+                res, how = r.residuals, f"{r.iterations} iterations, {r.n_force_calls} force calls"
+                ax.semilogy(np.arange(res.size), res, "-o", color=f"C{n}", ms=3, label=f"{name}: {how}")
+            except nfd.ConvergenceError as e:
+                res = e.residuals
+                ax.semilogy(np.arange(res.size), res, "-", color=f"C{n}", label=f"{name}: fails at iteration {e.iteration}")
+                ax.semilogy([res.size - 1], [res[-1]], "x", color=f"C{n}", ms=10, mew=2)
+        ax.axhline(tol, color="0.5", ls=":", lw=1)
+        ax.text(0, tol, f" tol = {tol:g}", va="bottom", fontsize=7, color="0.4")
+        ax.set(xlabel="iteration (Newton iterations for newton_krylov)", ylabel="residual of eq. 28",
+               title=f"{label}: convergence of each method")
+        ax.legend(fontsize=7)
+        g = _plain_iteration_growth(p)
+        ax = axes[1, col]
+        for j, dof in enumerate(("heave", "pitch")):
+            ax.semilogy(np.arange(len(g)), g[:, j] / g[0, j], "-o", ms=3, label=dof)
+        ax.set(xlabel="iteration N of eq. 33 (as printed)", ylabel="‖X^N‖ / ‖X^0‖",
+               title=f"{label}: eq. 33 iterated as printed")
+        ax.legend(fontsize=7)
+    return fig
+
+
+def _bin_classes(wave, n_bins):
+    """Masks of the wave bins, the other odd bins, the other even bins (k > 0) and the mean (k = 0)."""
+    k = np.arange(n_bins)
+    w = np.abs(np.asarray(wave)) > 0
+    return {"wave bins": w, "odd bins, no wave": ~w & (k % 2 == 1), "even bins, no wave": ~w & (k % 2 == 0) & (k > 0),
+            "mean (ω = 0)": k == 0}
+
+
+def nfd_spectrum(problem, result, omega_max: float = 4.0):
+    """Amplitude spectrum of an NFD solution with its bins classed: wave, odd and even non-wave, mean.
+
+    On the report's grid (d_omega = 0.0425 rad/s) the waves sit at odd bins 0.0425 (9 + 2i). An odd force
+    law (v|v|, sin α |cos α|) couples odd numbers of components, omega_i + omega_j - omega_k, onto odd bins;
+    products of two components (mixed terms such as |V1| V2 at forward speed) land on even bins: sums,
+    differences 0.085 k and the mean. The legend gives each class's share of the mean square (|X_k|^2 / 2
+    for k > 0, X_0^2 for the mean), the text box the share below the lowest wave frequency (shaded).
+    """
+    X = np.asarray(result.X)
+    om = problem.grid.omega
+    classes = _bin_classes(problem.wave, om.size)
+    ms = np.abs(X) ** 2 / 2
+    ms[0] = np.abs(X[0]) ** 2
+    total = ms.sum(axis=0)
+    lo = om[classes["wave bins"]].min()
+    keep = om <= omega_max
+    fig, axes = plt.subplots(2, 1, figsize=(9, 6.4), sharex=True, layout="constrained")
+    styles = {"wave bins": dict(marker="o", color="C0", ms=5), "odd bins, no wave": dict(marker="^", color="C1", ms=4),
+              "even bins, no wave": dict(marker="s", color="C2", ms=3.5), "mean (ω = 0)": dict(marker="*", color="C3", ms=9)}
+    below = om < lo
+    for j, (ax, dof, scale, unit) in enumerate(((axes[0], "heave", 1.0, "m"), (axes[1], "pitch", 180 / np.pi, "deg"))):
+        ax.axvspan(0, lo, color="0.92", zorder=0)
+        ax.semilogy(om[keep], np.abs(X[keep, j]) * scale, "-", color="0.8", lw=0.6, zorder=1)
+        for name, mask in classes.items():
+            sel = mask & keep
+            share = 100 * ms[mask, j].sum() / total[j]
+            ax.semilogy(om[sel], np.abs(X[sel, j]) * scale, ls="none", label=f"{name}: {share:.3g} % of the mean square",
+                        **styles[name])
+        odd, even = classes["odd bins, no wave"], classes["even bins, no wave"] | classes["mean (ω = 0)"]
+        ax.text(0.99, 0.96, f"below the lowest wave ({lo:g} rad/s): {100 * ms[below, j].sum() / total[j]:.3g} %\n"
+                f"  odd bins {100 * ms[below & odd, j].sum() / total[j]:.3g} %, even bins and mean "
+                f"{100 * ms[below & even, j].sum() / total[j]:.3g} %", transform=ax.transAxes, ha="right", va="top",
+                fontsize=8, bbox=dict(fc="white", ec="0.7"))
+        top = np.nanmax(np.abs(X[:, j])) * scale
+        ax.set(ylabel=f"{dof} amplitude ({unit})", ylim=(top * 1e-6, top * 8))
+        ax.legend(fontsize=7, loc="lower right")
+    axes[1].set_xlabel("encounter frequency ω (rad/s)")
+    axes[0].set_title(f"NFD spectrum by bin class (Δω = {om[1]:.4g} rad/s; shaded: below the lowest wave)", fontsize=10)
+    return fig
+
+
+# --------------------------------------------------------------------------------------------------
+# The reconstructed craft (book chapter 4)
+# --------------------------------------------------------------------------------------------------
+
+def hull_mesh(g, panel_size: float = 1.4, craft=None):
+    """A 3-D picture of the Capytaine panel mesh of the reconstructed SWATH (both hulls and struts),
+    with the fins (from the craft description) and the mean free surface."""
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    from . import craft as craft_mod
+    from . import hull
+
+    m = hull.mesh(g, panel_size, symmetric=False)
+    verts = np.asarray(m.vertices)[np.asarray(m.faces)]
+    fig = plt.figure(figsize=(10, 6))
+    ax = fig.add_subplot(projection="3d")
+    fig.subplots_adjust(left=0, right=1, bottom=0, top=0.95)
+    ax.add_collection3d(Poly3DCollection(verts, facecolor="#9db7d5", edgecolor="0.35", linewidths=0.15, alpha=0.9))
+    c = craft or craft_mod.load()
+    ax.scatter(c["fins.x"], c["fins.y"], c["fins.z"], color="C3", s=30, depthshade=False, label="fins (assumed positions)")
+    half = g.length / 2 + 5
+    xx, yy = np.meshgrid([-half, half], [-g.separation, g.separation])
+    ax.plot_surface(xx, yy, 0 * xx, color="C0", alpha=0.08)
+    ax.set(xlabel="x (m, bow +)", ylabel="y (m, port +)", zlabel="z (m)", xlim=(-half, half),
+           ylim=(-g.separation, g.separation), zlim=(-12, 4))
+    ax.set_box_aspect((2 * half, 2 * g.separation, 2.5 * 16), zoom=1.25)   # depth exaggerated 2.5 times
+    ax.view_init(elev=24, azim=-58)
+    ax.set_title(f"Panel mesh of the reconstructed SWATH 6A ({len(m.faces)} panels of about {panel_size:g} m; depth x 2.5)", fontsize=10)
+    ax.legend(fontsize=8, loc="upper left")
+    return fig
+
+
+def hydro_coefficients(ds, omega_max: float = 3.0):
+    """Added mass and damping A33, A55, B33, B55 (and the couplings) at 0 and 10 kn, from the database.
+
+    Solid: the stored coefficients (10 kn with strip-theory speed corrections); dashed: Capytaine's
+    approximate forward-speed radiation solve at 10 kn, kept in the database for comparison only.
+    """
+    fig, axes = plt.subplots(2, 4, figsize=(12, 5.2), sharex=True, layout="constrained")
+    om = ds.omega.values
+    keep = (om > 0) & (om <= omega_max)
+    pairs = [("Heave", "Heave", "33"), ("Heave", "Pitch", "35"), ("Pitch", "Heave", "53"), ("Pitch", "Pitch", "55")]
+    for j, (i_dof, r_dof, lab) in enumerate(pairs):
+        for row, (name, sym) in enumerate((("added_mass", "A"), ("radiation_damping", "B"))):
+            ax = axes[row, j]
+            for s, color in ((0.0, "C0"), (10.0, "C3")):
+                y = ds[name].sel(speed_knots=s, influenced_dof=i_dof, radiating_dof=r_dof).values[keep]
+                ax.plot(om[keep], y, color=color, label=f"{s:g} kn")
+            alt = f"{name}_capytaine_forward_speed"
+            if alt in ds:
+                sel = ds[alt].sel(influenced_dof=i_dof, radiating_dof=r_dof)
+                if "speed_knots" in sel.dims:
+                    sel = sel.sel(speed_knots=10.0)
+                ax.plot(om[keep], sel.values[keep], "C3--", lw=0.9, label="10 kn, Capytaine forward speed")
+            ax.set_title(f"{sym}{lab}", fontsize=10)
+            ax.axhline(0, color="0.7", lw=0.5)
+    for ax in axes[1]:
+        ax.set_xlabel("encounter frequency ω (rad/s)")
+    axes[0, 0].set_ylabel("added mass (kg, kg m, kg m²)")
+    axes[1, 0].set_ylabel("damping (kg/s, ...)")
+    axes[0, 0].legend(fontsize=7)
+    return fig
+
+
+def eqlin_discrepancy_spread(spreads: dict, report_values=None):
+    """The equivalent-linearization discrepancy at heave resonance over random-phase seeds, per scenario,
+    beside the report's single numbers (11 % at 10 kn, 35 % at 0 kn).
+
+    ``spreads``: {scenario name: sequence of discrepancies in per cent}.
+    """
+    report_values = report_values or {"scenario1": 11.0, "scenario3": 35.0}
+    fig, ax = plt.subplots(figsize=(8, 3.4), layout="constrained")
+    for i, (name, values) in enumerate(spreads.items()):
+        v = np.asarray(values, dtype=float)
+        ax.hist(v, bins=12, alpha=0.5, color=f"C{i}", label=f"{name}: {len(v)} seeds, mean {v.mean():.1f} %")
+        if name in report_values:
+            ax.axvline(report_values[name], color=f"C{i}", lw=2, ls="--", label=f"{name}: the report ({report_values[name]:g} %)")
+    ax.set(xlabel="|A_EL − A_NFD| / A_NFD at heave resonance (%)", ylabel="number of seeds",
+           title="Equivalent linearization against NFD: one seed or many")
+    ax.legend(fontsize=8)
+    return fig

@@ -24,6 +24,9 @@ ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-f
 
 pytestmark = pytest.mark.xdist_group("browser")
 
+#: Chapters that have no figure by design.
+NO_FIGURE = {"book/13_errata"}
+
 
 def chapters() -> list[str]:
     """Document names of the book, in order, from _toc.yml."""
@@ -91,6 +94,8 @@ def test_page_loads_cleanly(server, browser, doc):
         assert problems == []
         broken = page.evaluate("() => [...document.images].filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src)")
         assert broken == []
+        if doc not in NO_FIGURE:
+            assert page.locator("article img").count() > 0, "a chapter with figures shows none"
         text = page.inner_text("article")
         assert not re.search(r"\\tag\{|\\begin\{|\$\$", text), "raw TeX is visible: MathJax did not typeset it"
         if page.locator("div.math").count():
