@@ -101,3 +101,15 @@ def test_bad_model_inputs_are_refused():
         model(t, x, x, delta=np.zeros((3, 8)))
     with pytest.raises(ValueError, match="velocity_amplitude must be >= 0"):
         forces.equivalent_drag_damping(el, -1.0)
+
+
+def test_relative_velocity_is_eqs_24_25_at_finite_pitch():
+    """V3 = -U0 cos(t) + Z0' sin(t) - zZ' sin(t) + zX' cos(t); V4 = -U0 sin(t) - Z0' cos(t) + X t' + zZ' cos(t) + zX' sin(t)."""
+    from swathlib import forces
+
+    u0, zd, th, thd, x, zx, zz = 5.0, 0.7, 0.1, 0.03, 12.0, 0.4, -0.9
+    c, s = np.cos(th), np.sin(th)
+    v3 = -u0 * c + zd * s - zz * s + zx * c
+    v4 = -u0 * s - zd * c + x * thd + zz * c + zx * s
+    va, vn = forces.relative_velocity(x, u0, zd, th, thd, zx, zz)
+    assert va == pytest.approx(v3, rel=1e-14) and vn == pytest.approx(v4, rel=1e-14)
