@@ -197,10 +197,28 @@ def build(scenario: Scenario | str, *, craft=None, hydro_ds: xr.Dataset | None =
                    elements, waves, model, extra)
 
 
+#: Methods tried, in this order, after the scenario's own one fails (:func:`solve_nfd`).
+FALLBACK_METHODS = ("report", "anderson", "newton_krylov")
+
+
 def solve_nfd(problem: Problem, method: str | None = None, **kwargs) -> nfd.NFDResult:
-    """Solve eq. 28 for the scenario with the NFD solver (method: the scenario's by default)."""
-    return nfd.solve(problem.grid.omega, problem.H, problem.f_ext, problem.force,
-                     method=method or problem.scenario.nfd_method, **kwargs)
+    """Solve eq. 28 for the scenario with the NFD solver.
+
+    With ``method`` given, that method alone (a failure raises :class:`swathlib.nfd.ConvergenceError`).
+    By default the scenario's method, and if it fails the others of :data:`FALLBACK_METHODS` in turn: near
+    a lightly damped resonance (pitch at 0 kn) Anderson acceleration can stall where the report's restarted
+    scheme still converges. The result's ``method`` says which one converged.
+    """
+    if method is not None:
+        return nfd.solve(problem.grid.omega, problem.H, problem.f_ext, problem.force, method=method, **kwargs)
+    first = problem.scenario.nfd_method
+    error = None
+    for m in (first, *(m for m in FALLBACK_METHODS if m != first)):
+        try:
+            return nfd.solve(problem.grid.omega, problem.H, problem.f_ext, problem.force, method=m, **kwargs)
+        except nfd.ConvergenceError as exc:
+            error = exc
+    raise error
 
 
 def method_survey(problem: Problem, methods=nfd.METHODS, tol: float = 1e-8) -> dict:
