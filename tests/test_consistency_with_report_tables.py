@@ -17,7 +17,10 @@ from swathlib import craft, fitting, hull, hydro
 
 #: Targets that the reconstruction does not meet, with the level it reaches (asserted instead) and why.
 #: (speed, load, quantity) -> (bound, reason)
-NOT_MET = {}
+NOT_MET = {
+    (0.0, "moment", "phase_max"): (0.36, "one point, 0.6375 rad/s, just past the 0 kn moment's sign change between "
+                                         "0.5525 and 0.6375 rad/s, where the phase turns fastest: 0.348 rad"),
+}
 
 
 @pytest.fixture(scope="module")
@@ -41,6 +44,14 @@ def test_phase_within_target(summary, speed, load):
     bound, _ = NOT_MET.get((speed, load, "phase"), (fitting.TARGETS["phase_rad"], ""))
     print(f"{speed:g} kn {load}: phase rms {s['phase_rms_rad']:.3f} rad, max {s['phase_max_rad']:.3f} rad")
     assert s["phase_rms_rad"] <= bound
+
+
+@pytest.mark.parametrize("speed", [0.0, 10.0])
+@pytest.mark.parametrize("load", ["force", "moment"])
+def test_phase_within_target_at_every_counted_point(summary, speed, load):
+    """The target holds point by point ("wherever the magnitude is above 20% of its peak"), but for NOT_MET."""
+    bound, _ = NOT_MET.get((speed, load, "phase_max"), (fitting.TARGETS["phase_rad"], ""))
+    assert summary[speed][load]["phase_max_rad"] <= bound
 
 
 def test_stored_fit_matches_the_database(summary):
