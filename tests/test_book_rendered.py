@@ -98,6 +98,7 @@ def test_page_loads_cleanly(server, browser, doc):
             assert page.locator("article img").count() > 0, "a chapter with figures shows none"
         text = page.inner_text("article")
         assert not re.search(r"\\tag\{|\\begin\{|\$\$", text), "raw TeX is visible: MathJax did not typeset it"
+        assert page.locator("mjx-merror").count() == 0, "MathJax reports an error in an equation"
         if page.locator("div.math").count():
             assert page.locator("mjx-container").count() >= page.locator("div.math").count()
     finally:
