@@ -573,6 +573,42 @@ class ViscousForces:
             total = total + w @ (lift + drag)
         return total[..., 0] if scalar else total
 
+    def mean_jacobian(self, t, x, v):
+        """Period means of the force's derivatives, ``<dF/dx>`` and ``<dF/dv>``, each (..., 2, 2).
+
+        Analytic, from the laws of :func:`_hull_normal_force` and :func:`_fin_normal_force` on the
+        relative velocities of :func:`relative_velocity`; used by :func:`swathlib.nfd.tangent_linearization`
+        instead of finite differences. Returns None when fins are deflected (a prescribed delta or the
+        controller, whose memory the solver's finite differences handle).
+        """
+        if self.delta is not None or self.controller is not None:
+            return None
+        t, x, v, _ = self._inputs(t, x, v)
+        theta, z0_dot, theta_dot = x[..., 1:2, :], v[..., 0:1, :], v[..., 1:2, :]
+        c, s = np.cos(theta), np.sin(theta)
+        jx = jv = 0.0
+        for i, (wx, wz) in enumerate(self._waves_at(t)):
+            (kl, kd), xe = self._k[i], self._xcol[i]
+            u_x, u_z = wx - self.speed, wz - z0_dot
+            va = u_x * c - u_z * s
+            vn = u_x * s + u_z * c + xe * theta_dot
+            if i == 0:                        # f = vn (kl |va| + kd |vn|)
+                df_dva, df_dvn = kl * vn * np.sign(va), kl * np.abs(va) + 2 * kd * np.abs(vn)
+            else:                             # f = vn (kl |V| + kd |vn|), |V| = sqrt(va^2 + vn^2)
+                speed = np.sqrt(va * va + vn * vn)
+                safe = np.where(speed > 0, speed, 1.0)
+                df_dva = kl * vn * va / safe
+                df_dvn = kl * (speed + vn * vn / safe) + 2 * kd * np.abs(vn)
+            # d(va, vn)/d theta = (-u_x s - u_z c, u_x c - u_z s); d/dZ0' = (s, -c); d/d theta' = (0, x)
+            d_theta = np.mean(df_dva * (-u_x * s - u_z * c) + df_dvn * (u_x * c - u_z * s), axis=-1)
+            d_z0dot = np.mean(df_dva * s - df_dvn * c, axis=-1)
+            d_thdot = np.mean(df_dvn * xe, axis=-1)
+            w = self._weights[i]                                     # rows: heave 1, pitch -x
+            zero = np.zeros_like(d_theta)
+            jx = jx + np.einsum("re,...ec->...rc", w, np.stack([zero, d_theta], -1))
+            jv = jv + np.einsum("re,...ec->...rc", w, np.stack([d_z0dot, d_thdot], -1))
+        return jx, jv
+
     def breakdown(self, t, x, v, *, delta=None) -> ElementForces:
         """Vertical lift and drag on every element, (..., n_elements, nt), N, up +.
 

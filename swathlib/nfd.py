@@ -343,11 +343,17 @@ class _Monitor:
 # ---------------------------------------------------------------------------------------------
 
 def _mean_jacobian(force, t, x, v, f):
-    """Time means of df/dx and df/dv over one period, by forward differences.
+    """Time means of df/dx and df/dv over one period: the force's own ``mean_jacobian(t, x, v)`` if it
+    has one (and it does not return None), else forward differences.
 
     The 2d perturbed states go through ``force`` in one call, stacked on a new leading axis
     (the force must broadcast over leading axes, as for the batch). Returns Jx, Jv (..., d, d).
     """
+    analytic = getattr(force, "mean_jacobian", None)
+    if analytic is not None:
+        jac = analytic(t, x, v)          # a force may know its own derivatives (swathlib.forces)
+        if jac is not None:
+            return tuple(np.asarray(j, dtype=float) for j in jac)
     d = x.shape[-2]
     scale = lambda y: _FD_STEP * np.maximum(np.max(np.abs(y), axis=-1), 1.0e-6)  # (..., d)
     hx, hv = scale(x), scale(v)

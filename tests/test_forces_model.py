@@ -293,3 +293,27 @@ def test_one_evaluation_is_fast():
         model(GRID.t, x, v)
         times.append(time.perf_counter() - t0)
     assert np.median(times) < 5e-3
+
+
+@pytest.mark.parametrize("speed_knots", [0.0, 10.0])
+def test_analytic_mean_jacobian_matches_finite_differences(speed_knots):
+    """ViscousForces.mean_jacobian (used by the NFD tangent) against forward differences, to 1e-4.
+
+    Not tighter: |va| and |vn| have kinks where the flow reverses (often at 0 kn), and a forward difference
+    that straddles one is off by up to the step's share of the period (seen: 1e-5 relative)."""
+    from swathlib import nfd
+
+    rng = np.random.default_rng(3)
+    el = forces.Elements.from_arrays(["hull"] * 6 + ["fin"] * 2, np.linspace(-20, 20, 8), 0.0, -4.0,
+                                     np.full(8, 5.0), [0.07] * 6 + [4.0, 3.4], [0.5] * 6 + [1.2, 1.2])
+    t = np.linspace(0, 60, 128, endpoint=False)
+    waves = forces.Waves.head_seas(np.full(3, 0.6), np.array([0.52, 0.62, 0.73]), speed_knots * KNOT,
+                                   rng.uniform(0, 2 * np.pi, 3))
+    model = forces.ViscousForces(el, waves, speed_knots * KNOT, t)
+    x = rng.normal(size=(2, t.size)) * [[0.5], [0.02]]
+    v = rng.normal(size=(2, t.size)) * [[0.4], [0.01]]
+    ja = model.mean_jacobian(t, x, v)
+    f = model(t, x, v)
+    jf = nfd._mean_jacobian(lambda t, x, v: model(t, x, v), t, x, v, f)     # a plain callable: differences
+    for a, b in zip(ja, jf):
+        assert np.allclose(a, b, rtol=1e-4, atol=1e-4 * np.abs(b).max())
