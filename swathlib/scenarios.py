@@ -19,15 +19,17 @@ writes it to ``data/results/scenarioN.nc``.
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import xarray as xr
 
 from . import craft as craft_mod
-from . import forces, hydro, io, linear, nfd, report, seaway, spectral
+from . import eqlin, forces, hull, hydro, io, linear, nfd, report, seaway, spectral, timedomain
 from .constants import DEG, KNOT
 from .controller import FinController
 
@@ -251,15 +253,11 @@ def _fin_series(problem: Problem, X: np.ndarray):
 
 
 def _time_domain(problem: Problem, tol: float, progress):
-    from . import timedomain
-
     return timedomain.simulate(problem.coefficients, problem.grid, problem.f_ext, viscous=problem.force,
                                tol=tol, progress=progress)
 
 
 def _eqlin(problem: Problem, method: str):
-    from . import eqlin
-
     if problem.scenario.controller:
         return None                  # the linear program cannot take the controller (report)
     return eqlin.solve_model(problem.coefficients, problem.grid, problem.f_ext, problem.force, method=method)
@@ -336,8 +334,6 @@ def run(scenario: Scenario | str, *, craft=None, hydro_ds=None, td_tol: float = 
 
 
 def _agreement(problem, res, td) -> dict:
-    from . import timedomain
-
     return timedomain.agreement(td.X, res.X, problem.wave)
 
 
@@ -428,7 +424,7 @@ def load_results(name: str, directory=None, *, check: bool = True, rtol: float =
         raise FileNotFoundError(f"{path} is missing: run `python -m swathlib run all` to write it")
     ds = io.read(path)
     if check:
-        import json
+
 
         stored = json.loads(ds.attrs["inputs"])
         fields = {f.name for f in dataclasses.fields(Scenario)}
@@ -442,10 +438,8 @@ def load_results(name: str, directory=None, *, check: bool = True, rtol: float =
     return ds
 
 
-def summary(datasets) -> "pandas.DataFrame":
+def summary(datasets) -> pd.DataFrame:
     """The headline numbers of one or more scenario results, one row each (for the book's tables)."""
-    import pandas as pd
-
     rows = []
     for ds in ([datasets] if hasattr(datasets, "attrs") else datasets):
         a = ds.attrs
@@ -464,15 +458,13 @@ def summary(datasets) -> "pandas.DataFrame":
     return pd.DataFrame(rows).set_index("scenario")
 
 
-def eqlin_experiment(name: str = "scenario3") -> "pandas.DataFrame":
+def eqlin_experiment(name: str = "scenario3") -> pd.DataFrame:
     """Equivalent linearization against NFD at heave resonance, for the whole sea and for one wave.
 
     With the resonance wave alone the response is nearly a single sinusoid and the describing
     function is the right linearization; with the whole sea the drag responds to the sum of all the
     waves' velocities, which the per-frequency coefficient does not see (the report's argument).
     """
-    import pandas as pd
-
     base = SCENARIOS[name]
     rows = []
     full = build(base)
@@ -490,10 +482,8 @@ def eqlin_experiment(name: str = "scenario3") -> "pandas.DataFrame":
     return pd.DataFrame(rows).set_index("sea")
 
 
-def seed_spread(name: str, seeds=range(1, 21)) -> "pandas.DataFrame":
+def seed_spread(name: str, seeds=range(1, 21)) -> pd.DataFrame:
     """The equivalent-linearization discrepancy at heave resonance for many random-phase seeds."""
-    import pandas as pd
-
     rows = []
     for seed in seeds:
         p = build(SCENARIOS[name].replace(seed=int(seed)))
@@ -507,8 +497,6 @@ def seed_spread(name: str, seeds=range(1, 21)) -> "pandas.DataFrame":
 
 def _variant(scn: Scenario, craft, hydro_ds, *, k_yy_scale: float = 1.0, n_sections: int | None = None) -> Problem:
     """A scenario's problem with the assumed pitch radius of gyration scaled or the hull re-sectioned."""
-    from . import hull
-
     p = build(scn, craft=craft, hydro_ds=hydro_ds)
     if k_yy_scale != 1.0:
         inertia = p.coefficients.inertia.copy()
@@ -539,15 +527,13 @@ def _headline(p: Problem) -> dict:
                                          if el is not None else float("nan"))}
 
 
-def sensitivity(seeds=range(1, 21)) -> "pandas.DataFrame":
+def sensitivity(seeds=range(1, 21)) -> pd.DataFrame:
     """The headline numbers against the random phases and the assumed parameters (issue: scenarios).
 
     Rows: the report's scenarios at the defaults; the spread over ``seeds``; the lag time constant tau
     (scenario 2); the pitch radius of gyration (x 0.8, x 1.2); the number of hull sections per hull
     (20, 80 against 40). Columns: heave at resonance and the equivalent-linearization discrepancy.
     """
-    import pandas as pd
-
     craft, hydro_ds = craft_mod.load(), hydro.load()
     rows = []
     def add(label, name, p):
