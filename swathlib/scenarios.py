@@ -424,8 +424,6 @@ def load_results(name: str, directory=None, *, check: bool = True, rtol: float =
         raise FileNotFoundError(f"{path} is missing: run `python -m swathlib run all` to write it")
     ds = io.read(path)
     if check:
-
-
         stored = json.loads(ds.attrs["inputs"])
         fields = {f.name for f in dataclasses.fields(Scenario)}
         scn = Scenario(**{k: v for k, v in stored.items() if k in fields})
