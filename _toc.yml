@@ -12,4 +12,5 @@ chapters:
   - file: book/09_scenario2
   - file: book/10_scenario3
   - file: book/11_eqlin_discrepancy
+  - file: book/12_beyond
   - file: book/13_errata

@@ -1,0 +1,590 @@
+"""Studies beyond the report: where NFD converges, random-phase ensembles, and sweeps that scale out.
+
+Design note
+-----------
+The report closes with "the question as to the range of nonlinear mathematics throughout which
+the technique can be successfully applied has not been answered", and rests every result on one
+draw of random phases. This module answers the first with a *convergence map* and removes the
+second with *ensembles*; both are built on one point-problem builder and one sweep engine.
+
+* :func:`build_point` -- the NFD problem at any speed (0-20 kn), sea severity, controller gain and
+  drag scale. The scenarios (:mod:`swathlib.scenarios`) take only 0 and 10 kn, the speeds of
+  Appendix A's tables. Here the receptance H is the database's own model at the requested speed
+  (:func:`swathlib.hydro.at_speed`: zero-speed coefficients at the encounter frequency plus the
+  strip-theory speed terms), the sine waves keep the encounter frequencies (the FFT bins) of the
+  nearer table -- the 0 kn table at 0 kn, the 10 kn table at any other speed -- with amplitudes
+  from the Pierson-Moskowitz spectrum at the actual speed (:func:`swathlib.seaway.sine_wave_amplitudes`),
+  and the wave exciting loads per metre of wave amplitude are that table's (the database's
+  Haskind excitation is not used, so that 0 and 10 kn reproduce the scenarios exactly). That the
+  loads per unit amplitude at fixed encounter frequency change little with speed is an
+  *assumption* of the map; it moves the forcing, not the convergence question, which is governed
+  by H and the force's linearization.
+* :func:`convergence_map` -- every NFD method at every point of a grid, with the iterations (or the
+  iteration at which it raised :class:`swathlib.nfd.ConvergenceError`) and the loop gain
+  ``rho = max_k spectral_radius(H(omega_k) G(omega_k))`` of the tangent linearization G at the
+  first iterate ``H F_EXT`` (:func:`swathlib.nfd.loop_gain`): plain fixed-point iteration (eq. 33)
+  is a contraction near the solution only if rho < 1.
+* :func:`sweep` -- independent solves over any product of coordinates (sea states x speeds x seeds;
+  head seas only, the one heading of the database) as an :class:`xarray.Dataset` whose variables
+  are lazy Dask arrays, chunked over the coordinates; computed on local threads or processes, or on
+  a ``dask.distributed`` cluster when a client is passed, with no change to the study code.
+* :func:`ensembles` -- the scenarios' headline results over many random-phase realisations, the
+  NFD solves batched through the solver's leading batch axis.
+
+``python -m swathlib.study`` (or :func:`main`) writes ``data/results/convergence_map.nc`` and
+``data/results/ensembles.nc``; the book (chapter 12) loads them with :func:`load`, which re-solves
+a couple of points to check that the files match the code.
+"""
+from __future__ import annotations
+
+import dataclasses
+import functools
+import json
+import logging
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from . import craft as craft_mod
+from . import forces, hydro, io, linear, nfd, report, scenarios, seaway, spectral
+from .constants import KNOT
+from .controller import FinController
+
+__all__ = ["build_point", "solve_point", "convergence_map", "predicted_fixed_point", "sweep",
+           "ensembles", "ensemble_realization", "seed_point", "sweep_timing", "loop_gain_at", "significant_amplitude",
+           "load", "main", "GAMMA", "MAP_AXES"]
+
+log = logging.getLogger(__name__)
+
+#: The report's controller gain gamma, rad per m/s (:class:`swathlib.controller.FinController`).
+GAMMA = FinController.gain
+#: Axes of the stored convergence map (H1/3 m, knots, gain in units of gamma, drag scale).
+MAP_AXES = {
+    "h13": [1.0, 2.0, 4.57, 10.0],
+    "speed_knots": [0.0, 5.0, 10.0, 20.0],
+    "gain": [0.0, 1.0, 5.0],
+    "drag_scale": [0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0],
+}
+ENSEMBLE_SIZE = 200
+MAP_FILE, ENSEMBLE_FILE = "convergence_map.nc", "ensembles.nc"
+
+
+# ---------------------------------------------------------------------------------------------
+# one point
+# ---------------------------------------------------------------------------------------------
+
+@functools.lru_cache(maxsize=None)
+def _inputs():
+    """The craft and the hydrodynamic database, loaded once per process."""
+    return craft_mod.load(), hydro.load()
+
+
+@functools.lru_cache(maxsize=64)
+def _receptance(speed_knots: float, n_time: int):
+    """Coefficients and H at any speed on the grid of the table used there (cached)."""
+    _, ds = _inputs()
+    table = report.appendix_a(_table_speed(speed_knots))
+    grid = spectral.FrequencyGrid.for_frequencies(table.omega_e.values, n_time=n_time)
+    c = scenarios._coefficients(hydro.at_speed(ds, speed_knots), speed_knots, grid)
+    return grid, c, linear.receptance(c)
+
+
+def _table_speed(speed_knots: float) -> float:
+    return 0.0 if float(speed_knots) == 0.0 else 10.0
+
+
+def build_point(speed_knots=10.0, h13=report.H13_SEA_STATE_6, gain=0.0, drag_scale=1.0, seed=1,
+                n_time=512, phase=None) -> scenarios.Problem:
+    """The NFD problem at one point of the studies (any speed 0-20 kn; see the module note).
+
+    Parameters
+    ----------
+    speed_knots : float
+        Forward speed, knots, >= 0 (head seas).
+    h13 : float
+        Significant wave height H1/3, m.
+    gain : float
+        Fin-controller gain in units of the report's gamma (:data:`GAMMA`); 0, or zero speed, is
+        open loop (at 0 kn the fins are not force effectors).
+    drag_scale : float
+        Factor on every cross-flow drag coefficient: the strength of the nonlinearity.
+    seed : int
+        Seed of the random phases (``numpy.random.default_rng``), as in the scenarios.
+    phase : (..., m) array, optional
+        Phases to use instead of the seed's; leading axes are a batch of realisations.
+
+    At 0 and 10 kn, open loop and the report's H1/3 this is the scenario's problem (same H, loads
+    and phases; the amplitudes are the spectrum's, not the printed ones, unless h13 = 4.57 m).
+    """
+    craft, _ = _inputs()
+    s = float(speed_knots)
+    if not (math.isfinite(s) and s >= 0):
+        raise ValueError(f"speed_knots must be >= 0, got {speed_knots!r}")
+    table = report.appendix_a(_table_speed(s))
+    we = table.omega_e.values
+    grid, coeffs, H = _receptance(s, int(n_time))
+    if s == _table_speed(s) and math.isclose(h13, report.H13_SEA_STATE_6):
+        amplitude = table.amplitude_corrected.values
+    else:
+        amplitude = seaway.sine_wave_amplitudes(h13, we, s)
+    if phase is None:
+        phase = seaway.random_phases(we.size, int(seed))
+    loads = np.stack([table.force_amplitude.values, table.moment_amplitude.values], -1)
+    phases = np.stack([table.force_phase.values, table.moment_phase.values], -1)
+    f_ext, wave = linear.sine_wave_forcing(grid, we, amplitude, loads, phases, phase)
+    elements = scenarios._elements(craft, float(drag_scale))
+    controller = FinController(gain=gain * GAMMA) if (gain > 0 and s > 0) else None
+    waves = forces.Waves.head_seas(amplitude, we, s * KNOT, phase)
+    model = forces.ViscousForces(elements, waves, s * KNOT, grid.t, controller=controller)
+    scn = scenarios.Scenario("study", _table_speed(s), h13=h13, seed=int(seed), controller=controller is not None,
+                             gain=gain * GAMMA, n_time=int(n_time), drag_scale=float(drag_scale))
+    return scenarios.Problem(scn, grid, table, amplitude, np.asarray(phase), wave, f_ext, coeffs, H, elements,
+                             waves, model, {"speed_knots": s, "gain_gamma": float(gain)})
+
+
+def significant_amplitude(X) -> np.ndarray:
+    """Significant single amplitude ``2 sqrt(m0)`` per DOF, ``m0 = sum_k |X_k|^2 / 2`` over k >= 1.
+
+    X : (..., n, d) complex amplitudes; returns (..., d) (m, rad).
+    """
+    m0 = 0.5 * np.sum(np.abs(np.asarray(X)[..., 1:, :]) ** 2, axis=-2)
+    return 2.0 * np.sqrt(m0)
+
+
+def _try(problem, method, tol, max_iter):
+    t0 = time.perf_counter()
+    try:
+        r = scenarios.solve_nfd(problem, method, tol=tol, max_iter=max_iter)
+        return True, r.iterations, float(r.residuals[-1]), time.perf_counter() - t0, r
+    except nfd.ConvergenceError as e:
+        return False, e.iteration, e.residual, time.perf_counter() - t0, None
+
+
+def loop_gain_at(problem: scenarios.Problem, X=None) -> float:
+    """rho = max over bins of the spectral radius of H G, G the tangent linearization at X
+    (default: the first iterate H F_EXT, where every method starts)."""
+    if X is None:
+        X = np.einsum("...nij,...nj->...ni", problem.H, problem.f_ext)
+    G = nfd.tangent_linearization(problem.grid.omega, problem.force, X)
+    return nfd.loop_gain(problem.H, G)
+
+
+def solve_point(speed_knots, h13, gain, drag_scale, *, methods=nfd.METHODS, seed=1, n_time=512,
+                tol=1e-8, max_iter=200) -> dict:
+    """Every NFD method at one point: converged (bool), iterations, residual, seconds; and the
+    loop gains at the first iterate and (if a method converged) at the solution."""
+    p = build_point(speed_knots, h13, gain, drag_scale, seed, n_time)
+    out = {"loop_gain": loop_gain_at(p), "loop_gain_solution": float("nan")}
+    sol = None
+    for m in methods:
+        ok, it, res, sec, r = _try(p, m, tol, max_iter)
+        out[m] = {"converged": ok, "iterations": it, "residual": res, "seconds": sec}
+        if r is not None and sol is None:
+            sol = r.X
+    if sol is not None:
+        out["loop_gain_solution"] = loop_gain_at(p, sol)
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
+# the sweep engine: a dataset of coordinates in, the filled dataset out, through Dask
+# ---------------------------------------------------------------------------------------------
+
+def _map_block(block: xr.Dataset, func, outputs, kwargs) -> xr.Dataset:
+    """Apply ``func(**point, **kwargs) -> dict of scalars`` at every point of a block (serially)."""
+    dims = list(block.sizes)
+    shape = tuple(block.sizes[d] for d in dims)
+    arrays = {name: np.full(shape, np.nan) for name in outputs}
+    for idx in np.ndindex(*shape):
+        point = {d: block[d].values[i].item() for d, i in zip(dims, idx)}
+        res = func(**point, **kwargs)
+        for name in outputs:
+            arrays[name][idx] = res[name]
+    return xr.Dataset({n: (dims, a) for n, a in arrays.items()}, coords=block.coords)
+
+
+def sweep(func, coords: dict, outputs, *, chunks=None, client=None, scheduler="threads", num_workers=None,
+          compute=True, **kwargs) -> xr.Dataset:
+    """Independent solves over the product of ``coords``, through xarray and Dask.
+
+    Parameters
+    ----------
+    func : callable
+        ``func(**point, **kwargs) -> dict`` with at least the keys ``outputs`` (floats); one call
+        per grid point. It must be a module-level function (picklable) for processes or a cluster.
+    coords : dict
+        Name -> 1-D values; the sweep is their outer product (e.g. ``h13``, ``speed_knots``, ``seed``).
+    outputs : sequence of str
+    chunks : dict, optional
+        Dask chunks per coordinate (default: one chunk per value of the first coordinate).
+    client : dask.distributed.Client, optional
+        Run on that cluster (``client.get``); otherwise the local ``scheduler`` ("threads",
+        "processes" or "synchronous") with ``num_workers``.
+    compute : bool
+        False returns the lazy dataset (compute it later, anywhere).
+
+    Returns
+    -------
+    xarray.Dataset with one variable per output on the coordinates' grid.
+    """
+    import dask.array as da
+
+    names = list(coords)
+    chunks = chunks or {names[0]: 1}
+    shape = tuple(len(coords[n]) for n in names)
+    ch = tuple(chunks.get(n, len(coords[n])) for n in names)
+    base = xr.Dataset({"_": (names, da.zeros(shape, chunks=ch))}, coords={n: np.asarray(v) for n, v in coords.items()})
+    template = xr.Dataset({o: (names, da.zeros(shape, chunks=ch)) for o in outputs}, coords=base.coords)
+    lazy = base.map_blocks(_block_entry, args=(func, tuple(outputs), kwargs), template=template)
+    if not compute:
+        return lazy
+    if client is not None:
+        return lazy.compute(scheduler=client.get)
+    opts = {"num_workers": num_workers} if num_workers and scheduler != "synchronous" else {}
+    if scheduler != "processes":
+        return lazy.compute(scheduler=scheduler, **opts)
+    # one task per submission (dask batches 6 by default, which unbalances a few long chunks), and one
+    # BLAS thread per worker process: a single solve already keeps two cores busy with OpenBLAS threads
+    with _single_blas_thread_children():
+        return lazy.compute(scheduler=scheduler, chunksize=1, **opts)
+
+
+_BLAS_VARS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+class _single_blas_thread_children:
+    """Worker processes spawned inside this context start with one BLAS thread (the caller's own
+    environment is restored on exit; variables the user set are left as they are)."""
+
+    def __enter__(self):
+        import os
+
+        self._set = [v for v in _BLAS_VARS if v not in os.environ]
+        for v in self._set:
+            os.environ[v] = "1"
+
+    def __exit__(self, *exc):
+        import os
+
+        for v in self._set:
+            os.environ.pop(v, None)
+
+
+def _block_entry(block, func, outputs, kwargs):
+    return _map_block(block.drop_vars("_"), func, list(outputs), kwargs)
+
+
+def seed_point(h13, speed_knots, seed, *, n_time=512, tol=1e-8) -> dict:
+    """One seaway realisation: NFD (default method) significant heave/pitch and heave at resonance."""
+    p = build_point(speed_knots, h13, 0.0, 1.0, int(seed), n_time)
+    X = scenarios.solve_nfd(p, tol=tol).X
+    k = scenarios.heave_resonance(X, p.wave)
+    sig = significant_amplitude(X)
+    return {"heave_significant": float(sig[0]), "pitch_significant": float(sig[1]),
+            "heave_resonance": float(abs(X[k, 0]))}
+
+
+SEED_OUTPUTS = ("heave_significant", "pitch_significant", "heave_resonance")
+
+
+# ---------------------------------------------------------------------------------------------
+# the convergence map
+# ---------------------------------------------------------------------------------------------
+
+def _map_point(h13, speed_knots, gain, drag_scale, *, n_time=512, tol=1e-8, max_iter=200) -> dict:
+    gain = 0.0 if float(speed_knots) == 0.0 else float(gain)   # no controller at 0 kn
+    return _map_point_cached(float(h13), float(speed_knots), gain, float(drag_scale), int(n_time), float(tol),
+                             int(max_iter))
+
+
+@functools.lru_cache(maxsize=256)
+def _map_point_cached(h13, speed_knots, gain, drag_scale, n_time, tol, max_iter) -> dict:
+    r = solve_point(speed_knots, h13, gain, drag_scale, n_time=n_time, tol=tol, max_iter=max_iter)
+    out = {"loop_gain": r["loop_gain"], "loop_gain_solution": r["loop_gain_solution"]}
+    for m in nfd.METHODS:
+        out[f"{m}_converged"] = float(r[m]["converged"])
+        out[f"{m}_iterations"] = float(r[m]["iterations"])
+        out[f"{m}_seconds"] = float(r[m]["seconds"])
+    return out
+
+
+_MAP_OUTPUTS = ("loop_gain", "loop_gain_solution",
+                *(f"{m}_{k}" for m in nfd.METHODS for k in ("converged", "iterations", "seconds")))
+
+
+def convergence_map(axes: dict | None = None, *, n_time=512, tol=1e-8, max_iter=200, client=None,
+                    scheduler="processes", num_workers=None) -> xr.Dataset:
+    """Where each NFD method converges, and in how many iterations, over a grid of conditions.
+
+    Axes (``MAP_AXES`` by default): ``h13`` (m), ``speed_knots``, ``gain`` (units of gamma;
+    ignored at 0 kn, where the controller is off) and ``drag_scale``. Returns a dataset with
+    ``converged(nfd_method, ...)`` (1/0), ``iterations(nfd_method, ...)`` (at convergence, or the
+    iteration at which the method raised), ``seconds`` and the loop gains ``loop_gain`` (at the
+    first iterate) and ``loop_gain_solution`` (at the converged solution; NaN if none converged).
+    The points are independent solves computed through :func:`sweep`.
+    """
+    axes = {k: list(v) for k, v in (axes or MAP_AXES).items()}
+    t0 = time.perf_counter()
+    raw = sweep(_map_point, axes, _MAP_OUTPUTS, chunks={"h13": 1}, client=client, scheduler=scheduler,
+                num_workers=num_workers, n_time=n_time, tol=tol, max_iter=max_iter)
+    seconds = time.perf_counter() - t0
+    methods = list(nfd.METHODS)
+    ds = xr.Dataset(coords={**{k: raw[k] for k in axes}, "nfd_method": methods})
+    for k in ("converged", "iterations", "seconds"):
+        ds[k] = xr.concat([raw[f"{m}_{k}"] for m in methods], dim="nfd_method").assign_coords(nfd_method=methods)
+    ds["converged"] = ds.converged.astype("int8")
+    ds["iterations"] = ds.iterations.astype("int32")
+    ds["loop_gain"] = raw.loop_gain
+    ds["loop_gain_solution"] = raw.loop_gain_solution
+    ds = ds.transpose("nfd_method", *axes)
+    meta = {"h13": ("significant wave height H1/3", "m"), "speed_knots": ("forward speed (head seas)", "knot"),
+            "gain": ("fin-controller gain in units of the report's gamma (off at 0 kn)", "1"),
+            "drag_scale": ("factor on every cross-flow drag coefficient", "1"), "nfd_method": ("NFD method", ""),
+            "converged": ("1 if the method converged to tol, 0 if it raised ConvergenceError", "1"),
+            "iterations": ("iterations to converge, or the iteration at which it raised", "1"),
+            "seconds": ("wall time of the solve", "s"),
+            "loop_gain": ("max spectral radius of H G, G the tangent linearization at H F_EXT", "1"),
+            "loop_gain_solution": ("max spectral radius of H G at the converged solution", "1")}
+    for name, (ln, u) in meta.items():
+        ds[name].attrs.update(long_name=ln, units=u)
+    ds.attrs = {"title": "SWATH 6A: convergence region of the NFD methods",
+                "gamma_rad_per_m_s": GAMMA, "nfd_tol": tol, "max_iter": max_iter, "n_time": n_time,
+                "seconds": seconds, "seed": 1,
+                "excitation": "Appendix A loads per metre of wave amplitude: the 0 kn table at 0 kn, the 10 kn "
+                              "table (its encounter frequencies and loads) at every other speed; amplitudes "
+                              "from the Pierson-Moskowitz spectrum at the actual speed",
+                "radiation": "hydro.at_speed: database coefficients with strip-theory speed terms",
+                **io.provenance(axes=axes, n_time=n_time, tol=tol, max_iter=max_iter, seed=1,
+                                nfd_options=nfd.DEFAULT_OPTIONS)}
+    return ds
+
+
+def predicted_fixed_point(ds: xr.Dataset) -> xr.DataArray:
+    """The loop-gain prediction of plain fixed-point convergence: rho < 1 (1) or not (0)."""
+    return (ds.loop_gain < 1).astype("int8")
+
+
+# ---------------------------------------------------------------------------------------------
+# ensembles
+# ---------------------------------------------------------------------------------------------
+
+def _ensemble_one(name: str, n: int, batch: int, first_seed: int = 1000):
+    """n realisations of a scenario: NFD batched (``batch`` per solve), eqlin per realisation."""
+    scn = scenarios.SCENARIOS[name]
+    base = scenarios.build(scn)
+    rng = np.random.default_rng(first_seed)
+    phases = seaway.random_phases(base.amplitude.size, rng, size=n)
+    we = base.table.omega_e.values
+    loads = np.stack([base.table.force_amplitude.values, base.table.moment_amplitude.values], -1)
+    lph = np.stack([base.table.force_phase.values, base.table.moment_phase.values], -1)
+    X = np.empty((n, base.grid.n_bins, 2), complex)
+    t0 = time.perf_counter()
+    for i in range(0, n, batch):
+        ph = phases[i:i + batch]
+        f_ext, _ = linear.sine_wave_forcing(base.grid, we, base.amplitude, loads, lph, ph)
+        waves = forces.Waves.head_seas(base.amplitude, we, base.force.speed, ph)
+        model = forces.ViscousForces(base.elements, waves, base.force.speed, base.grid.t,
+                                     controller=scn.fin_controller)
+        X[i:i + batch] = nfd.solve(base.grid.omega, base.H, f_ext, model).X
+    nfd_seconds = time.perf_counter() - t0
+    X_el = np.full_like(X, np.nan)
+    if not scn.controller:
+        for r in range(n):
+            p = dataclasses.replace(base, phase=phases[r])
+            p.f_ext, p.wave = linear.sine_wave_forcing(base.grid, we, base.amplitude, loads, lph, phases[r])
+            p.waves = forces.Waves.head_seas(base.amplitude, we, base.force.speed, phases[r])
+            p.force = forces.ViscousForces(base.elements, p.waves, base.force.speed, base.grid.t)
+            X_el[r] = scenarios._eqlin(p, "describing_function").X
+    k = np.array([scenarios.heave_resonance(X[r], base.wave) for r in range(n)])
+    a_nfd = np.abs(X[np.arange(n), k, 0])
+    a_el = np.abs(X_el[np.arange(n), k, 0])
+    out = {"amplitude_nfd": np.abs(X), "amplitude_eqlin": np.abs(X_el),
+           "discrepancy": np.abs(a_el - a_nfd) / a_nfd, "heave_resonance_omega": base.grid.omega[k],
+           "significant_nfd": significant_amplitude(X), "significant_eqlin": significant_amplitude(X_el),
+           "phases": phases}
+    return out, base, nfd_seconds
+
+
+def ensembles(n: int = ENSEMBLE_SIZE, names=("scenario1", "scenario2", "scenario3"), *, batch: int = 25,
+              first_seed: int = 1000) -> xr.Dataset:
+    """The scenarios' headline results over ``n`` random-phase realisations (dimension ``realization``).
+
+    The phases of all realisations come from one generator seeded with ``first_seed`` (realisation r
+    is the same whatever n). NFD solves ``batch`` realisations at once through the solver's batch
+    axis; equivalent linearization (not for scenario 2, which has the controller) runs per
+    realisation. Variables: ``amplitude(scenario, simulation, realization, omega, dof)``,
+    ``discrepancy(scenario, realization)`` = |A_EL - A_NFD| / A_NFD of heave at each realisation's
+    heave resonance, ``heave_resonance_omega``, ``significant_amplitude(scenario, simulation,
+    realization, dof)`` and the report's single-seed values for comparison.
+    """
+    names = list(names)
+    res, timing = {}, {}
+    for name in names:
+        out, base, sec = _ensemble_one(name, n, batch, first_seed)
+        res[name], timing[name] = out, sec
+    # the scenarios' grids differ (0 and 10 kn tables): amplitudes are stored by bin index, with omega(scenario, bin)
+    grids = {name: scenarios.build(name).grid.omega for name in names}
+    n_bins = max(g.size for g in grids.values())
+    sims = ["nfd", "equivalent_linearization"]
+
+    def on(name, a):              # amplitude (n, bins, d) onto a common omega index
+        g = grids[name]
+        pad = np.full((n, n_bins, 2), np.nan)
+        pad[:, :g.size] = a
+        return pad
+
+    ds = xr.Dataset(
+        {
+            "amplitude": (("scenario", "simulation", "realization", "bin", "dof"),
+                          np.stack([[on(s, res[s]["amplitude_nfd"]), on(s, res[s]["amplitude_eqlin"])] for s in names])),
+            "omega": (("scenario", "bin"), np.stack([np.pad(grids[s], (0, n_bins - grids[s].size),
+                                                            constant_values=np.nan) for s in names])),
+            "discrepancy": (("scenario", "realization"), np.stack([res[s]["discrepancy"] for s in names])),
+            "heave_resonance_omega": (("scenario", "realization"), np.stack([res[s]["heave_resonance_omega"] for s in names])),
+            "significant_amplitude": (("scenario", "simulation", "realization", "dof"),
+                                      np.stack([[res[s]["significant_nfd"], res[s]["significant_eqlin"]] for s in names])),
+            "nfd_batch_seconds": ("scenario", [timing[s] for s in names]),
+            "report_discrepancy": ("scenario", [{"scenario1": 0.11, "scenario3": 0.35}.get(s, np.nan) for s in names]),
+            "seed1_discrepancy": ("scenario", [_seed1_discrepancy(s) for s in names]),
+        },
+        coords={"scenario": names, "simulation": sims, "realization": np.arange(n), "bin": np.arange(n_bins),
+                "dof": ["heave", "pitch"]},
+    )
+    meta = {"amplitude": ("motion amplitude per bin (heave m, pitch rad)", "m or rad"),
+            "omega": ("frequency of each bin of the scenario's grid", "rad/s"),
+            "discrepancy": ("|A_EL - A_NFD| / A_NFD of heave at the realisation's heave resonance", "1"),
+            "heave_resonance_omega": ("wave-input bin of largest NFD heave amplitude", "rad/s"),
+            "significant_amplitude": ("significant single amplitude 2 sqrt(m0)", "m or rad"),
+            "nfd_batch_seconds": ("wall time of the batched NFD solves of the realisations", "s"),
+            "report_discrepancy": ("the report's single-seed discrepancy", "1"),
+            "seed1_discrepancy": ("this reconstruction's discrepancy with the scenarios' seed 1", "1")}
+    ds["amplitude"] = ds.amplitude.astype("float32")      # keeps the file small (~2.5 MB); 7 digits
+    for k, (ln, u) in meta.items():
+        ds[k].attrs.update(long_name=ln, units=u)
+    ds.attrs = {"title": "SWATH 6A: the scenarios over random-phase realisations", "n_realizations": n,
+                "nfd_batch": batch, "nfd_method": nfd.DEFAULT_METHOD, "phase_generator_seed": first_seed,
+                **io.provenance(n=n, names=names, batch=batch, first_seed=first_seed,
+                                scenarios={s: dataclasses.asdict(scenarios.SCENARIOS[s]) for s in names})}
+    return ds
+
+
+def _seed1_discrepancy(name: str) -> float:
+    p = scenarios.build(name)
+    if p.scenario.controller:
+        return float("nan")
+    X = scenarios.solve_nfd(p).X
+    k = scenarios.heave_resonance(X, p.wave)
+    el = scenarios._eqlin(p, "describing_function").X
+    return float(abs(abs(el[k, 0]) - abs(X[k, 0])) / abs(X[k, 0]))
+
+
+def ensemble_realization(ds: xr.Dataset, name: str, r: int) -> scenarios.Problem:
+    """The problem of realisation ``r`` of scenario ``name`` in an ensembles dataset (for checks)."""
+    phases = seaway.random_phases(scenarios.build(name).amplitude.size,
+                                  np.random.default_rng(int(ds.attrs["phase_generator_seed"])), size=r + 1)[r]
+    base = scenarios.build(name)
+    we = base.table.omega_e.values
+    loads = np.stack([base.table.force_amplitude.values, base.table.moment_amplitude.values], -1)
+    lph = np.stack([base.table.force_phase.values, base.table.moment_phase.values], -1)
+    base.phase = phases
+    base.f_ext, base.wave = linear.sine_wave_forcing(base.grid, we, base.amplitude, loads, lph, phases)
+    base.waves = forces.Waves.head_seas(base.amplitude, we, base.force.speed, phases)
+    base.force = forces.ViscousForces(base.elements, base.waves, base.force.speed, base.grid.t,
+                                      controller=base.scenario.fin_controller)
+    return base
+
+
+# ---------------------------------------------------------------------------------------------
+# files
+# ---------------------------------------------------------------------------------------------
+
+def sweep_timing(n_h13=4, n_speeds=5, n_seeds=100, workers=(1, 2), scheduler="processes") -> xr.Dataset:
+    """A sweep of sea states x speeds x seeds (head seas) timed with 1 and 2 local workers."""
+    coords = {"h13": np.linspace(1.0, 10.0, n_h13), "speed_knots": np.linspace(0.0, 20.0, n_speeds),
+              "seed": np.arange(1, n_seeds + 1)}
+    out, seconds = None, {}
+    for w in workers:
+        t0 = time.perf_counter()
+        out = sweep(seed_point, coords, SEED_OUTPUTS, chunks={"h13": 1, "speed_knots": 1},
+                    scheduler=scheduler, num_workers=w)
+        seconds[w] = time.perf_counter() - t0
+    out = out.assign_coords(workers=list(seconds))
+    out["sweep_seconds"] = ("workers", list(seconds.values()))
+    out.attrs.update(n_solves=int(np.prod([len(v) for v in coords.values()])), scheduler=scheduler)
+    return out
+
+
+def load(name: str, directory=None, *, check: bool = True, rtol: float = 1e-6) -> xr.Dataset:
+    """A stored study (``"convergence_map"`` or ``"ensembles"``), checked against direct calls.
+
+    With ``check``, two points (the first and last of the map; realisations 0 and 1 of scenario 3)
+    are solved again; a mismatch means the file is stale (regenerate: ``python -m swathlib.study``).
+    """
+    path = Path(directory or scenarios.RESULTS_DIR) / f"{name}.nc"
+    if not path.exists():
+        raise FileNotFoundError(f"{path} is missing: run `python -m swathlib.study` to write it")
+    ds = io.read(path)
+    if not check:
+        return ds
+    if name == "convergence_map":
+        for idx in (0, -1):
+            pt = {k: float(ds[k].values[idx]) for k in ("h13", "speed_knots", "gain", "drag_scale")}
+            r = solve_point(pt["speed_knots"], pt["h13"], pt["gain"], pt["drag_scale"], methods=("anderson",),
+                            n_time=int(ds.attrs["n_time"]), tol=float(ds.attrs["nfd_tol"]),
+                            max_iter=int(ds.attrs["max_iter"]))
+            stored = ds.sel(nfd_method="anderson", **pt)
+            if (int(stored.converged) != int(r["anderson"]["converged"])
+                    or int(stored.iterations) != r["anderson"]["iterations"]
+                    or not math.isclose(float(stored.loop_gain), r["loop_gain"], rel_tol=rtol)):
+                raise ValueError(f"{path} does not match the code at {pt}: regenerate it with `python -m swathlib.study`")
+    else:
+        for r in (0, 1):
+            p = ensemble_realization(ds, "scenario3", r)
+            X = scenarios.solve_nfd(p).X
+            ref = ds.amplitude.sel(scenario="scenario3", simulation="nfd", realization=r).values[:X.shape[0]]
+            if np.max(np.abs(np.abs(X) - ref)) > 1e-5 * np.max(ref):
+                raise ValueError(f"{path} does not match the code (realisation {r}): "
+                                 "regenerate it with `python -m swathlib.study`")
+    return ds
+
+
+def main(argv=None) -> int:
+    """``python -m swathlib.study [--out DIR] [--no-sweep-timing]``: write the convergence map and the ensembles
+    (and time a 2,000-solve sweep with 1 and 2 workers, stored in the ensembles' attributes)."""
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="python -m swathlib.study", description=main.__doc__)
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--no-sweep-timing", action="store_true")
+    args = ap.parse_args(argv)
+    out = Path(args.out) if args.out else scenarios.RESULTS_DIR
+    t0 = time.perf_counter()
+    cmap = convergence_map()
+    print(f"convergence map: {cmap.sizes} in {time.perf_counter() - t0:.1f} s")
+    t0 = time.perf_counter()
+    ens = ensembles()
+    print(f"ensembles: {ens.sizes['realization']} realisations x {ens.sizes['scenario']} scenarios "
+          f"in {time.perf_counter() - t0:.1f} s; NFD batch seconds {ens.nfd_batch_seconds.values.round(2)}")
+    if not args.no_sweep_timing:
+        st = sweep_timing()
+        for w, s in zip(st.workers.values, st.sweep_seconds.values):
+            print(f"sweep of {st.attrs['n_solves']} solves with {w} worker(s): {s:.1f} s")
+        ens.attrs.update(sweep_n_solves=st.attrs["n_solves"], sweep_scheduler=st.attrs["scheduler"],
+                         sweep_workers=json.dumps([int(w) for w in st.workers.values]),
+                         sweep_seconds=json.dumps([float(s) for s in st.sweep_seconds.values]))
+    elif (out / ENSEMBLE_FILE).exists():        # keep the previous timing (the book shows it)
+        old = io.read(out / ENSEMBLE_FILE).attrs
+        ens.attrs.update({k: old[k] for k in ("sweep_n_solves", "sweep_scheduler", "sweep_workers",
+                                              "sweep_seconds") if k in old})
+    print(io.write(cmap, out / MAP_FILE))
+    print(io.write(ens, out / ENSEMBLE_FILE))
+    return 0
+
+
+if __name__ == "__main__":
+    from swathlib.study import main as _main   # the module's own functions, picklable by the workers
+
+    raise SystemExit(_main())
