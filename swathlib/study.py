@@ -46,6 +46,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import xarray as xr
 
 from . import craft as craft_mod
@@ -588,3 +589,29 @@ if __name__ == "__main__":
     from swathlib.study import main as _main   # the module's own functions, picklable by the workers
 
     raise SystemExit(_main())
+
+
+#: Points beyond the convergence map, chosen to break the methods (sea, drag or gain far past the report's).
+STRESS_POINTS = (
+    dict(speed_knots=0.0, h13=15.0, gain=0.0, drag_scale=100.0),
+    dict(speed_knots=10.0, h13=15.0, gain=0.0, drag_scale=300.0),
+    dict(speed_knots=0.0, h13=10.0, gain=0.0, drag_scale=1000.0),
+    dict(speed_knots=20.0, h13=10.0, gain=20.0, drag_scale=30.0),
+    dict(speed_knots=10.0, h13=4.57, gain=200.0, drag_scale=1.0),
+)
+
+
+def stress_points(points=STRESS_POINTS, max_iter: int = 200) -> pd.DataFrame:
+    """Every NFD method at points far beyond the map (strong drag, severe seas, huge gains): where they fail.
+
+    One row per point: the plain loop gain and, per method, the iterations or "failed at N".
+    """
+    rows = []
+    for pt in points:
+        r = solve_point(**pt, max_iter=max_iter)
+        row = {"H1/3 (m)": pt["h13"], "speed (kn)": pt["speed_knots"], "gain (γ)": pt["gain"],
+               "drag scale": pt["drag_scale"], "loop gain": round(r["loop_gain"], 0)}
+        for m in nfd.METHODS:
+            row[m] = r[m]["iterations"] if r[m]["converged"] else f"failed at {r[m]['iterations']}"
+        rows.append(row)
+    return pd.DataFrame(rows)
