@@ -42,6 +42,21 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "fin_order": ("fin order delta_ORD", "rad"),
     "fin_angle": ("fin angle delta, trailing edge up positive", "rad"),
     "transfer_function": ("receptance H, X = H F (numpy sign convention)", "m/N, rad/(N m) etc."),
+    # scenario results (swathlib.scenarios)
+    "amplitude_eqlin_stochastic": ("amplitude by stochastic equivalent linearization (sqrt(8/pi) sigma)", "m or rad"),
+    "nfd_method": ("NFD method", ""),
+    "nfd_method_iterations": ("iterations of each NFD method (at failure if it did not converge)", "1"),
+    "nfd_method_converged": ("whether each NFD method converged (1) or raised ConvergenceError (0)", "1"),
+    "nfd_method_residual": ("last residual of each NFD method", "1"),
+    "fin_order_time_domain": ("fin order in the time-domain simulation", "rad"),
+    "fin_angle_time_domain": ("fin angle in the time-domain simulation", "rad"),
+    # ensembles (swathlib.study)
+    "discrepancy": ("|A_EL - A_NFD| / A_NFD of heave at the realisation's heave resonance", "1"),
+    "heave_resonance_omega": ("wave-input bin of largest NFD heave amplitude", "rad/s"),
+    "significant_amplitude": ("significant single amplitude 2 sqrt(m0)", "m or rad"),
+    "nfd_batch_seconds": ("wall time of the batched NFD solves of the realisations", "s"),
+    "report_discrepancy": ("the report's single-seed discrepancy", "1"),
+    "seed1_discrepancy": ("this reconstruction's discrepancy with the scenarios' seed 1", "1"),
 }
 
 

@@ -306,7 +306,7 @@ def run(scenario: Scenario | str, *, craft=None, hydro_ds=None, td_tol: float = 
         ds["fin_angle"] = ("time", angle)
         ds["fin_order_time_domain"] = ("time", td.fin_order)
         ds["fin_angle_time_domain"] = ("time", td.fin_angle)
-    ds = _annotate(ds)
+    ds = io.annotate(ds)
     agree = _agreement(problem, res, td)
     eq = (float(abs(abs(el.X[k_res, 0]) - abs(res.X[k_res, 0])) / abs(res.X[k_res, 0]))
           if el is not None else float("nan"))
@@ -335,21 +335,6 @@ def run(scenario: Scenario | str, *, craft=None, hydro_ds=None, td_tol: float = 
 
 def _agreement(problem, res, td) -> dict:
     return timedomain.agreement(td.X, res.X, problem.wave)
-
-
-def _annotate(ds: xr.Dataset) -> xr.Dataset:
-    units = {"amplitude": ("motion amplitude (heave m, pitch rad)", "m or rad"),
-             "amplitude_eqlin_stochastic": ("amplitude by stochastic equivalent linearization (sqrt(8/pi) sigma)", "m or rad"),
-             "nfd_method_iterations": ("iterations of each NFD method (at failure if it did not converge)", "1"),
-             "nfd_method_converged": ("whether each NFD method converged (1) or raised ConvergenceError (0)", "1"),
-             "nfd_method_residual": ("last residual of each NFD method", "1"),
-             "fin_order_time_domain": ("fin order in the time-domain simulation", "rad"),
-             "fin_angle_time_domain": ("fin angle in the time-domain simulation", "rad"),
-             "nfd_method": ("NFD method", "")}
-    for name, (long_name, unit) in units.items():
-        if name in ds.variables:
-            ds[name].attrs.update(long_name=long_name, units=unit)
-    return io.annotate(ds)
 
 
 def _parse_value(text: str):

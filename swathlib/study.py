@@ -454,17 +454,8 @@ def ensembles(n: int = ENSEMBLE_SIZE, names=("scenario1", "scenario2", "scenario
         coords={"scenario": names, "simulation": sims, "realization": np.arange(n), "bin": np.arange(n_bins),
                 "dof": ["heave", "pitch"]},
     )
-    meta = {"amplitude": ("motion amplitude per bin (heave m, pitch rad)", "m or rad"),
-            "omega": ("frequency of each bin of the scenario's grid", "rad/s"),
-            "discrepancy": ("|A_EL - A_NFD| / A_NFD of heave at the realisation's heave resonance", "1"),
-            "heave_resonance_omega": ("wave-input bin of largest NFD heave amplitude", "rad/s"),
-            "significant_amplitude": ("significant single amplitude 2 sqrt(m0)", "m or rad"),
-            "nfd_batch_seconds": ("wall time of the batched NFD solves of the realisations", "s"),
-            "report_discrepancy": ("the report's single-seed discrepancy", "1"),
-            "seed1_discrepancy": ("this reconstruction's discrepancy with the scenarios' seed 1", "1")}
     ds["amplitude"] = ds.amplitude.astype("float32")      # keeps the file small (~2.5 MB); 7 digits
-    for k, (ln, u) in meta.items():
-        ds[k].attrs.update(long_name=ln, units=u)
+    ds = io.annotate(ds)
     ds.attrs = {"title": "SWATH 6A: the scenarios over random-phase realisations", "n_realizations": n,
                 "nfd_batch": batch, "nfd_method": nfd.DEFAULT_METHOD, "phase_generator_seed": first_seed,
                 **io.provenance(n=n, names=names, batch=batch, first_seed=first_seed,
