@@ -331,17 +331,21 @@ def angle_of_attack(v_axial, v_normal, delta=0.0):
     return np.arctan2(v_normal, -np.asarray(v_axial)) - delta
 
 
-def _hull_normal_force(v_axial, v_normal, k_lift, k_drag):
+def _hull_normal_force(v_axial, v_normal, k_lift, k_drag, combined=False):
     # 1/2 rho V^2 sin(a)|cos(a)| = 1/2 rho V2 |V1| and 1/2 rho V^2 sin(a)|sin(a)| = 1/2 rho V2 |V2|
     # for a = atan2(V2, -V1): no trigonometric call on the hot path
+    if combined:
+        return v_normal * (k_lift * np.abs(v_axial) + k_drag * np.abs(v_normal))
     return k_lift * v_normal * np.abs(v_axial), k_drag * v_normal * np.abs(v_normal)
 
 
-def _fin_normal_force(v_axial, v_normal, k_lift, k_drag, delta=None):
+def _fin_normal_force(v_axial, v_normal, k_lift, k_drag, delta=None, combined=False):
     speed = np.sqrt(v_axial * v_axial + v_normal * v_normal)
     if delta is not None:
         # V sin(a - delta): the normal velocity in the axes of the deflected fin
         v_normal = v_normal * np.cos(delta) + v_axial * np.sin(delta)
+    if combined:
+        return v_normal * (k_lift * speed + k_drag * np.abs(v_normal))
     return k_lift * v_normal * speed, k_drag * v_normal * np.abs(v_normal)
 
 
@@ -550,16 +554,18 @@ class ViscousForces:
         self.fin_order, self.fin_angle = run.order, run.angle
         return self._driven * run.angle[..., None, :]
 
-    def _group_forces(self, t, x, v, delta):
+    def _group_forces(self, t, x, v, delta, combined: bool = False):
+        """(lift, drag) of the hull sections and of the fins; with ``combined`` their sum L + D only
+        (the same laws, a third fewer array passes on the hot path of every solver)."""
         theta, z0_dot, theta_dot = x[..., 1:2, :], v[..., 0:1, :], v[..., 1:2, :]
         fin_delta = self._fin_delta(t, v, delta)
         out = []
         for i, (wx, wz) in enumerate(self._waves_at(t)):
             va, vn = relative_velocity(self._xcol[i], self.speed, z0_dot, theta, theta_dot, wx, wz)
             if i == 0:
-                out.append(_hull_normal_force(va, vn, *self._k[0]))
+                out.append(_hull_normal_force(va, vn, *self._k[0], combined=combined))
             else:
-                out.append(_fin_normal_force(va, vn, *self._k[1], fin_delta))
+                out.append(_fin_normal_force(va, vn, *self._k[1], fin_delta, combined=combined))
         return out
 
     def __call__(self, t, x, v, *, delta=None):
@@ -569,8 +575,8 @@ class ViscousForces:
         """
         t, x, v, scalar = self._inputs(t, x, v)
         total = 0.0
-        for w, (lift, drag) in zip(self._weights, self._group_forces(t, x, v, delta)):
-            total = total + w @ (lift + drag)
+        for w, normal in zip(self._weights, self._group_forces(t, x, v, delta, combined=True)):
+            total = total + w @ normal
         return total[..., 0] if scalar else total
 
     def mean_jacobian(self, t, x, v):
