@@ -1007,7 +1007,7 @@ def eqlin_discrepancy_spread(spreads: dict, report_values=None):
 
     ``spreads``: {scenario name: sequence of discrepancies in per cent}.
     """
-    report_values = report_values or {"scenario1": 11.0, "scenario3": 35.0}
+    report_values = report_values or {k: 100 * v for k, v in report.EQLIN_DISCREPANCY.items()}
     fig, ax = plt.subplots(figsize=(8, 3.4), layout="constrained")
     for i, (name, values) in enumerate(spreads.items()):
         v = np.asarray(values, dtype=float)

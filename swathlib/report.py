@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-__all__ = ["DATA_DIR", "appendix_a", "errata", "H13_SEA_STATE_6", "SPEEDS_KNOTS"]
+__all__ = ["DATA_DIR", "appendix_a", "errata", "H13_SEA_STATE_6", "SPEEDS_KNOTS", "EQLIN_DISCREPANCY"]
 
 DATA_DIR = Path(__file__).resolve().parent.parent / "data"
 
@@ -23,6 +23,10 @@ H13_SEA_STATE_6 = 4.57
 
 #: The two forward speeds tabulated in Appendix A, knots.
 SPEEDS_KNOTS = (0.0, 10.0)
+
+#: The report's disagreement of equivalent linearization at heave resonance ("Presentation of results"):
+#: about 11 % in scenario 1 and 35 % in scenario 3.
+EQLIN_DISCREPANCY = {"scenario1": 0.11, "scenario3": 0.35}
 
 
 def _read_csv(name: str) -> list[dict]:

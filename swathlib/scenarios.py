@@ -33,7 +33,9 @@ from . import eqlin, forces, hull, hydro, io, linear, nfd, report, seaway, spect
 from .constants import DEG, KNOT
 from .controller import FinController
 
-__all__ = ["Scenario", "SCENARIOS", "Problem", "build", "solve_nfd", "method_survey", "run", "RESULTS_DIR"]
+__all__ = ["Scenario", "SCENARIOS", "Problem", "build", "solve_nfd", "method_survey", "run", "RESULTS_DIR",
+           "heave_resonance", "eqlin_discrepancy", "resonance_comparison", "load_results", "summary",
+           "eqlin_experiment", "seed_spread", "sensitivity"]
 
 RESULTS_DIR = report.DATA_DIR / "results"
 DOFS = ("heave", "pitch")
@@ -269,6 +271,23 @@ def heave_resonance(X_nfd: np.ndarray, wave: np.ndarray) -> int:
     return int(bins[np.argmax(np.abs(X_nfd[bins, 0]))])
 
 
+def eqlin_discrepancy(X_nfd: np.ndarray, X_el, k: int) -> float:
+    """|A_EL - A_NFD| / A_NFD of heave at bin ``k`` (the report's comparison); NaN without a linear solution."""
+    if X_el is None:
+        return float("nan")
+    a = abs(X_nfd[k, 0])
+    return float(abs(abs(X_el[k, 0]) - a) / a)
+
+
+def resonance_comparison(problem: Problem) -> dict:
+    """NFD and describing-function equivalent linearization at the heave resonance of one problem."""
+    X = solve_nfd(problem).X
+    k = heave_resonance(X, problem.wave)
+    el = _eqlin(problem, "describing_function")
+    return {"k": k, "omega": float(problem.grid.omega[k]), "nfd_heave": float(abs(X[k, 0])),
+            "discrepancy": eqlin_discrepancy(X, None if el is None else el.X, k)}
+
+
 def run(scenario: Scenario | str, *, craft=None, hydro_ds=None, td_tol: float = 1e-4, progress=None) -> xr.Dataset:
     """Solve a scenario with NFD (and a survey of every NFD method), the time domain and
     equivalent linearization, as one dataset in the contract's layout (``data/results/scenarioN.nc``)."""
@@ -308,10 +327,8 @@ def run(scenario: Scenario | str, *, craft=None, hydro_ds=None, td_tol: float = 
         ds["fin_angle_time_domain"] = ("time", td.fin_angle)
     ds = io.annotate(ds)
     agree = _agreement(problem, res, td)
-    eq = (float(abs(abs(el.X[k_res, 0]) - abs(res.X[k_res, 0])) / abs(res.X[k_res, 0]))
-          if el is not None else float("nan"))
-    eq_s = (float(abs(abs(el_s.X[k_res, 0]) - abs(res.X[k_res, 0])) / abs(res.X[k_res, 0]))
-            if el_s is not None else float("nan"))
+    eq = eqlin_discrepancy(res.X, None if el is None else el.X, k_res)
+    eq_s = eqlin_discrepancy(res.X, None if el_s is None else el_s.X, k_res)
     ds.attrs = {
         "title": f"SWATH 6A, {scn.name}: NFD, time domain and equivalent linearization",
         "scenario": scn.name, "speed_knots": float(scn.speed_knots), "h13_m": float(scn.h13),
@@ -327,7 +344,7 @@ def run(scenario: Scenario | str, *, craft=None, hydro_ds=None, td_tol: float = 
         "controller": int(scn.controller), "gain_rad_per_m_s": float(scn.gain), "tau_s": float(scn.tau),
         "sample_time_s": float(scn.sample_time), "n_time": int(grid.n_time), "d_omega": float(grid.d_omega),
         "drag_scale": float(scn.drag_scale),
-        "report_eqlin_discrepancy": {"scenario1": 0.11, "scenario3": 0.35}.get(scn.name, float("nan")),
+        "report_eqlin_discrepancy": report.EQLIN_DISCREPANCY.get(scn.name, float("nan")),
         **io.provenance(**dataclasses.asdict(scn), **problem.extra, td_tol=td_tol),
     }
     return ds
@@ -469,12 +486,9 @@ def seed_spread(name: str, seeds=range(1, 21)) -> pd.DataFrame:
     """The equivalent-linearization discrepancy at heave resonance for many random-phase seeds."""
     rows = []
     for seed in seeds:
-        p = build(SCENARIOS[name].replace(seed=int(seed)))
-        X = solve_nfd(p).X
-        k = heave_resonance(X, p.wave)
-        el = _eqlin(p, "describing_function").X
-        rows.append({"seed": int(seed), "heave resonance ω (rad/s)": p.grid.omega[k], "NFD heave (m)": abs(X[k, 0]),
-                     "discrepancy (%)": 100 * abs(abs(el[k, 0]) - abs(X[k, 0])) / abs(X[k, 0])})
+        c = resonance_comparison(build(SCENARIOS[name].replace(seed=int(seed))))
+        rows.append({"seed": int(seed), "heave resonance ω (rad/s)": c["omega"], "NFD heave (m)": c["nfd_heave"],
+                     "discrepancy (%)": 100 * c["discrepancy"]})
     return pd.DataFrame(rows).set_index("seed")
 
 
@@ -502,12 +516,8 @@ def _variant(scn: Scenario, craft, hydro_ds, *, k_yy_scale: float = 1.0, n_secti
 
 
 def _headline(p: Problem) -> dict:
-    X = solve_nfd(p).X
-    k = heave_resonance(X, p.wave)
-    el = _eqlin(p, "describing_function")
-    return {"heave at resonance (m)": abs(X[k, 0]),
-            "eq. lin. discrepancy (%)": (100 * abs(abs(el.X[k, 0]) - abs(X[k, 0])) / abs(X[k, 0])
-                                         if el is not None else float("nan"))}
+    c = resonance_comparison(p)
+    return {"heave at resonance (m)": c["nfd_heave"], "eq. lin. discrepancy (%)": 100 * c["discrepancy"]}
 
 
 def sensitivity(seeds=range(1, 21)) -> pd.DataFrame:

@@ -448,7 +448,7 @@ def ensembles(n: int = ENSEMBLE_SIZE, names=("scenario1", "scenario2", "scenario
             "significant_amplitude": (("scenario", "simulation", "realization", "dof"),
                                       np.stack([[res[s]["significant_nfd"], res[s]["significant_eqlin"]] for s in names])),
             "nfd_batch_seconds": ("scenario", [timing[s] for s in names]),
-            "report_discrepancy": ("scenario", [{"scenario1": 0.11, "scenario3": 0.35}.get(s, np.nan) for s in names]),
+            "report_discrepancy": ("scenario", [report.EQLIN_DISCREPANCY.get(s, np.nan) for s in names]),
             "seed1_discrepancy": ("scenario", [_seed1_discrepancy(s) for s in names]),
         },
         coords={"scenario": names, "simulation": sims, "realization": np.arange(n), "bin": np.arange(n_bins),
@@ -464,13 +464,7 @@ def ensembles(n: int = ENSEMBLE_SIZE, names=("scenario1", "scenario2", "scenario
 
 
 def _seed1_discrepancy(name: str) -> float:
-    p = scenarios.build(name)
-    if p.scenario.controller:
-        return float("nan")
-    X = scenarios.solve_nfd(p).X
-    k = scenarios.heave_resonance(X, p.wave)
-    el = scenarios._eqlin(p, "describing_function").X
-    return float(abs(abs(el[k, 0]) - abs(X[k, 0])) / abs(X[k, 0]))
+    return scenarios.resonance_comparison(scenarios.build(name))["discrepancy"]
 
 
 def ensemble_realization(ds: xr.Dataset, name: str, r: int) -> scenarios.Problem:
