@@ -241,12 +241,9 @@ def compute(g: hull.Geometry, *, panel_size: float = PANEL_SIZE, stride: int = 1
     return out
 
 
-def _split_complex(z: np.ndarray) -> np.ndarray:
-    return np.stack([z.real, z.imag], axis=-1)
-
-
 def to_dataset(r: dict, craft, g: hull.Geometry, *, panel_size: float, stride: int, seconds: float) -> xr.Dataset:
-    """The database as an xarray Dataset with Capytaine's names; complex values split on ``complex``."""
+    """The database as an xarray Dataset with Capytaine's names (complex excitation; :func:`swathlib.io.write`
+    splits it on a ``complex`` dimension in the file)."""
     dof, sp, om = list(DOFS), list(SPEEDS), r["omega"]
     d4 = ("speed_knots", "omega", "influenced_dof", "radiating_dof")
     var = lambda dims, v, long_name, units: (dims, v, {"long_name": long_name, "units": units})
@@ -260,10 +257,10 @@ def to_dataset(r: dict, craft, g: hull.Geometry, *, panel_size: float, stride: i
                                                       _UNITS["added_mass"]),
             "radiation_damping_capytaine_forward_speed": var(d4, r["B"], "radiation damping, Capytaine's approximate "
                                                              "forward-speed model", _UNITS["radiation_damping"]),
-            "excitation_force": var(("speed_knots", "omega", "influenced_dof", "complex"), _split_complex(np.conj(r["F"])),
+            "excitation_force": var(("speed_knots", "omega", "influenced_dof"), np.conj(r["F"]),
                                     "wave exciting force and moment per metre of wave amplitude (diffraction + "
                                     "Froude-Krylov)", _UNITS["excitation_force"]),
-            "excitation_force_haskind": var(("omega", "influenced_dof", "complex"), _split_complex(np.conj(r["H"])),
+            "excitation_force_haskind": var(("omega", "influenced_dof"), np.conj(r["H"]),
                                             "zero-speed excitation from the radiation potentials (Haskind relation)",
                                             _UNITS["excitation_force"]),
             "hydrostatic_stiffness": var(("influenced_dof", "radiating_dof"), c, "restoring coefficients C_ij (eqs 1-2)",
@@ -281,7 +278,7 @@ def to_dataset(r: dict, craft, g: hull.Geometry, *, panel_size: float, stride: i
         },
         coords={"speed_knots": ("speed_knots", sp, {"units": "knot"}),
                 "omega": ("omega", om, {"units": "rad/s", "long_name": "encounter frequency"}),
-                "influenced_dof": dof, "radiating_dof": dof, "complex": ["re", "im"]},
+                "influenced_dof": dof, "radiating_dof": dof},
     )
     ds.attrs.update(_attrs(r, g, panel_size=panel_size, stride=stride, seconds=seconds))
     return ds
