@@ -1,0 +1,131 @@
+"""The describing-function constants of equivalent linearization from their integrals, by quadrature.
+
+8/(3 pi): the fundamental of v|v| for v = V sin(wt) is (8 / 3 pi) V x v (Lorentz, Gelb & Vander Velde).
+sqrt(8/pi): for Gaussian v of standard deviation sigma, E[v^2 |v|] / E[v^2] = sqrt(8/pi) sigma.
+2/pi: the mean of |V1| ~ |zeta_X'| = |U cos(wt)| over a period, the zero-speed hull-lift factor (eqlin module note).
+sqrt(2/pi): E|v| = sqrt(2/pi) sigma for Gaussian v, the same factor for the stochastic rule.
+
+Each integral is evaluated here with scipy.integrate.quad (no constant typed), then the library's coefficients
+for one hull section and one fin in one wave are checked against coefficients assembled here from those
+integrals and the orbital velocity written from report-notes.md (zeta_X' = -a omega e^{kz} sin(...)).
+"""
+import numpy as np
+import pytest
+from scipy.integrate import quad
+
+from swathlib import eqlin, forces, spectral
+from swathlib.constants import RHO
+
+G = 9.80665
+
+
+def _fundamental_of_v_abs_v():
+    """(1/pi) int_0^2pi sin|sin| sin: the sine coefficient of v|v| for v = sin."""
+    return quad(lambda s: np.sin(s) * abs(np.sin(s)) * np.sin(s), 0, 2 * np.pi, points=[np.pi], limit=200)[0] / np.pi
+
+
+def _gaussian_ratio():
+    phi = lambda v: np.exp(-v * v / 2) / np.sqrt(2 * np.pi)
+    num = quad(lambda v: v * v * abs(v) * phi(v), -np.inf, np.inf)[0]
+    den = quad(lambda v: v * v * phi(v), -np.inf, np.inf)[0]
+    return num / den
+
+
+def _mean_abs_cos():
+    return quad(lambda s: abs(np.cos(s)), 0, 2 * np.pi, points=[np.pi / 2, 3 * np.pi / 2])[0] / (2 * np.pi)
+
+
+def _gaussian_mean_abs():
+    return quad(lambda v: abs(v) * np.exp(-v * v / 2) / np.sqrt(2 * np.pi), -np.inf, np.inf)[0]
+
+
+DF, GAUSS, MEAN_ABS_COS, GAUSS_ABS = _fundamental_of_v_abs_v(), _gaussian_ratio(), _mean_abs_cos(), _gaussian_mean_abs()
+
+
+def test_the_integrals_are_the_textbook_constants():
+    """The quadratures agree with the closed forms (1e-10): the references below are right."""
+    assert DF == pytest.approx(8 / (3 * np.pi), rel=1e-10)
+    assert GAUSS == pytest.approx(np.sqrt(8 / np.pi), rel=1e-10)
+    assert MEAN_ABS_COS == pytest.approx(2 / np.pi, rel=1e-10)
+    assert GAUSS_ABS == pytest.approx(np.sqrt(2 / np.pi), rel=1e-10)
+
+
+# --- one hull section and one fin in one wave -------------------------------------------------------------------
+
+D_OMEGA, N_TIME = 0.0425, 128
+OMEGA_E = 17 * D_OMEGA          # 0.7225 rad/s, a bin
+AMPLITUDE, PHASE = 0.8, 0.4
+X, Z = (-12.0, 20.0), (-4.5, -4.5)
+AREA, LIFT, DRAG = (6.0, 8.05), (0.07, 4.38), (0.5, 1.2)
+
+
+def _case(speed):
+    el = forces.Elements.from_arrays(["hull", "fin"], X, 0.0, np.array(Z), np.array(AREA), np.array(LIFT), np.array(DRAG))
+    waves = forces.Waves.head_seas([AMPLITUDE], [OMEGA_E], speed, [PHASE])
+    grid = spectral.FrequencyGrid(D_OMEGA, N_TIME)
+    return el, waves, grid
+
+
+def _wave_frequency(omega_e, speed):
+    """Root of omega_e = omega + omega^2 U0 / g (head seas), written here."""
+    return omega_e if speed == 0 else (-1 + np.sqrt(1 + 4 * speed * omega_e / G)) * G / (2 * speed)
+
+
+def _ux_amplitude(speed):
+    """|zeta_X'| amplitude a omega e^{kz} at each element (report-notes)."""
+    w = _wave_frequency(OMEGA_E, speed)
+    return AMPLITUDE * w * np.exp(w * w / G * np.array(Z))
+
+
+@pytest.mark.parametrize("method", ["describing_function", "stochastic"])
+def test_zero_speed_hull_lift_gets_the_mean_of_abs_v1(method):
+    """At 0 kn the hull lift 1/2 rho A a0 V2 |V1| is linearized with the mean of |V1| ~ |zeta_X'|: (2/pi) U for
+    one sine per bin, sqrt(2/pi) sigma for the stochastic rule; the fin lift is off. Kills 2/pi -> 8/(3 pi)."""
+    el, waves, grid = _case(0.0)
+    terms = eqlin.element_terms(el, waves, 0.0, grid, method=method)
+    k = int(round(OMEGA_E / D_OMEGA))
+    u = _ux_amplitude(0.0)
+    factor = MEAN_ABS_COS * u if method == "describing_function" else GAUSS_ABS * u / np.sqrt(2)
+    q = 0.5 * RHO * np.array(AREA)
+    linear = np.asarray(terms.linear)
+    linear = np.broadcast_to(linear, (grid.n_bins, 2))
+    assert linear[k, 0] == pytest.approx(q[0] * LIFT[0] * factor[0], rel=1e-12)
+    assert linear[k, 1] == 0.0                                     # fins are not force effectors at 0 kn
+    np.testing.assert_allclose(terms.quadratic, q * np.array(DRAG), rtol=1e-14)
+    # the motion-independent part of V_e at the wave bin: zeta_Z', magnitude a omega e^{kz}
+    np.testing.assert_allclose(np.abs(terms.w[k]), u, rtol=1e-12)
+
+
+def test_forward_speed_lift_is_the_small_angle_lift():
+    """At U0 > 0 the lift is linear already: 1/2 rho A C_La U0 per element, at every bin."""
+    speed = 10 * 1852 / 3600
+    el, waves, grid = _case(speed)
+    terms = eqlin.element_terms(el, waves, speed, grid)
+    expect = 0.5 * RHO * np.array(AREA) * np.array(LIFT) * speed
+    np.testing.assert_allclose(np.broadcast_to(terms.linear, (grid.n_bins, 2))[5], expect, rtol=1e-13)
+    np.testing.assert_allclose(np.abs(terms.w[17]), _ux_amplitude(speed), rtol=1e-12)
+
+
+def test_describing_function_coefficient_is_the_fundamental_of_v_abs_v():
+    """coefficients(V): linear + quadratic (8/3pi) |V| per bin; stochastic: sqrt(8/pi) sigma over the bins k >= 1."""
+    el, waves, grid = _case(0.0)
+    terms = eqlin.element_terms(el, waves, 0.0, grid)
+    rng = np.random.default_rng(5)
+    V = rng.normal(size=(grid.n_bins, 2)) + 1j * rng.normal(size=(grid.n_bins, 2))
+    lin = np.broadcast_to(terms.linear, V.shape)
+    c = terms.coefficients(V, "describing_function")
+    np.testing.assert_allclose(c, lin + terms.quadratic * DF * np.abs(V), rtol=1e-12)
+    sigma = np.sqrt(0.5 * np.sum(np.abs(V[1:]) ** 2, axis=0))
+    c = terms.coefficients(V, "stochastic")
+    np.testing.assert_allclose(c, lin + terms.quadratic * GAUSS * sigma, rtol=1e-12)
+
+
+def test_equivalent_drag_damping_is_the_fundamental():
+    """forces.equivalent_drag_damping: B = sum DF 1/2 rho A C_D V_e [[1, -x], [-x, x^2]]."""
+    el, _, _ = _case(0.0)
+    v = np.array([0.7, 1.3])
+    c = DF * 0.5 * RHO * np.array(AREA) * np.array(DRAG) * v
+    x = np.array(X)
+    expect = np.array([[c.sum(), -(c * x).sum()], [-(c * x).sum(), (c * x * x).sum()]])
+    np.testing.assert_allclose(forces.equivalent_drag_damping(el, v), expect, rtol=1e-12)
+

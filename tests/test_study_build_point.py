@@ -1,0 +1,64 @@
+"""study.build_point against its documented behaviour (kept small: the excitation source is being changed).
+
+* at 10 kn, open loop, the report's sea: the problem is scenario 1's, so the NFD answer is scenario 1's;
+* at 5 kn the excitation is not the 0 kn table's (neither its frequencies with its loads, nor its loads):
+  reading the 0 kn table below 10 kn drops the NFD heave at 5 kn by 30 % and went unseen;
+* the NFD heave at 5 kn at the heave resonance lies within the span of 0 and 10 kn widened by 30 %: a sanity
+  band, not a reference (there is none at 5 kn).
+"""
+import numpy as np
+import pytest
+
+from swathlib import nfd, report, scenarios, study
+
+pytestmark = pytest.mark.xdist_group("scenarios")
+
+
+def _solve(p):
+    return nfd.solve(p.grid.omega, p.H, p.f_ext, p.force)
+
+
+@pytest.fixture(scope="module")
+def scenario1():
+    p = scenarios.build("scenario1")
+    return p, scenarios.solve_nfd(p)
+
+
+def test_at_10_kn_it_is_scenario_1(scenario1):
+    p1, r1 = scenario1
+    p = study.build_point(10.0)
+    np.testing.assert_allclose(p.grid.omega, p1.grid.omega)
+    np.testing.assert_allclose(p.f_ext, p1.f_ext, rtol=1e-12, atol=1e-9 * np.abs(p1.f_ext).max())
+    r = _solve(p)
+    np.testing.assert_allclose(np.abs(r.X), np.abs(r1.X), rtol=1e-6, atol=1e-6 * np.abs(r1.X).max())
+
+
+def _load_per_amplitude(p):
+    """|F_EXT| / |wave| at the wave bins: the heave load per metre of wave amplitude, (bins,), and the bins."""
+    k = np.flatnonzero(np.abs(p.wave) > 0)
+    return p.grid.omega[k], np.abs(p.f_ext[k, 0]) / np.abs(p.wave[k])
+
+
+def test_at_5_kn_the_excitation_is_not_the_zero_speed_table():
+    p5 = study.build_point(5.0)
+    om, per_a = _load_per_amplitude(p5)
+    t0 = report.appendix_a(0.0)
+    same_bins = om.size == t0.omega_e.size and np.allclose(om, t0.omega_e.values)
+    if same_bins:
+        assert not np.allclose(per_a, t0.force_amplitude.values, rtol=0.01), \
+            "build_point(5 kn) uses the 0 kn table's heave loads at the 0 kn table's frequencies"
+    # at the 0 kn table's frequencies that 5 kn shares, the loads per metre differ from the 0 kn print somewhere
+    shared = np.isin(np.round(om, 6), np.round(t0.omega_e.values, 6))
+    printed = t0.force_amplitude.values[np.isin(np.round(t0.omega_e.values, 6), np.round(om, 6))]
+    assert not np.allclose(per_a[shared], printed, rtol=0.01)
+
+
+def test_nfd_heave_at_5_kn_between_0_and_10_kn():
+    a = {}
+    for s in (0.0, 5.0, 10.0):
+        p = study.build_point(s)
+        r = _solve(p)
+        k = np.flatnonzero(np.abs(p.wave) > 0)
+        a[s] = float(study.significant_amplitude(r.X)[0])
+    lo, hi = min(a[0.0], a[10.0]), max(a[0.0], a[10.0])
+    assert 0.7 * lo <= a[5.0] <= 1.3 * hi, a
