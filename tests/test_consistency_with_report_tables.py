@@ -85,9 +85,17 @@ def test_fast_model_finds_the_neighbourhood():
 
 
 def test_phase_convention_long_waves():
-    """Capytaine's conj maps to the report's convention: long-wave heave force ~ rho g A_WP, phase ~ 0,
-    pitch moment phase ~ -pi/2 at 0 kn (report, Appendix A: 1.37e6 N/m and -1.78 rad at 0.3825 rad/s)."""
+    """Capytaine's conj maps to the report's convention. At 0.2 rad/s (a 1,540 m wave) the heave force is
+    rho g A_WP reduced by the Smith effect of the submerged hulls (0.906 C33 here; asserted 0.85-1.0) with
+    phase 0 (0.05 rad); at the lowest tabulated frequency, 0.3825 rad/s at 0 kn, the heave force magnitude is
+    within 5 % of the printed 1 372 533 N/m (the 0 kn magnitude target) and the pitch moment phase within
+    0.3 rad (the phase target) of the printed -1.7810 rad: near -pi/2, bow-down moment a quarter period after
+    the crest. The force's printed phase there (1.2741 rad) is the suspect print of the errata, not asserted."""
     g = craft.geometry(craft.load())
-    f = fitting.capytaine_excitation(g, [0.2], 0.0, panel_size=3.0)[0]
-    assert abs(np.angle(f[0])) < 0.05
-    assert abs(f[0]) == pytest.approx(craft.load()["hydrostatics.c33"], rel=0.25)
+    f = fitting.capytaine_excitation(g, [0.2, 0.3825], 0.0, panel_size=3.0)
+    c33 = craft.load()["hydrostatics.c33"]
+    assert abs(np.angle(f[0, 0])) < 0.05
+    assert 0.85 < abs(f[0, 0]) / c33 < 1.0
+    assert abs(f[1, 0]) == pytest.approx(1372533.0, rel=0.05)
+    assert abs(np.angle(f[1, 1]) - (-1.7810)) < 0.3
+    assert abs(np.angle(f[0, 1]) + np.pi / 2) < np.pi / 4          # long waves: the moment lags by about pi/2

@@ -5,7 +5,6 @@ The elements are synthetic (not SWATH 6A): two hulls of 50 m, 20 sections each a
 y = +-9 m, 10 m^2 each (a hull of radius ~2 m), and four fins with the report's areas, lift slopes
 and drag coefficient at x = +15 m and -15 m.
 """
-import time
 
 import numpy as np
 import pytest
@@ -276,23 +275,6 @@ def test_controller_option_deflects_the_fins_it_drives_and_damps_heave():
     # a damper: the fins take power out of the heave motion
     extra = (f - plain(GRID.t, x, v))[0]
     assert np.mean(extra * v[0]) < 0
-
-
-# --- performance ----------------------------------------------------------------------------------
-
-def test_one_evaluation_is_fast():
-    """50 elements x 15 waves x 512 samples: target well under 1 ms; asserted < 5 ms for slow CI."""
-    model = forces.ViscousForces(swath_elements(n_sections=23), seaway(), U10, GRID.t)
-    assert len(model.elements) == 50
-    rng = np.random.default_rng(4)
-    x, v = 0.1 * rng.standard_normal((2, 2, GRID.n_time))
-    model(GRID.t, x, v)
-    times = []
-    for _ in range(30):
-        t0 = time.perf_counter()
-        model(GRID.t, x, v)
-        times.append(time.perf_counter() - t0)
-    assert np.median(times) < 5e-3
 
 
 @pytest.mark.parametrize("speed_knots", [0.0, 10.0])

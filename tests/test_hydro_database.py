@@ -50,12 +50,20 @@ def test_damping_is_not_negative(ds, speed):
         assert float(b.min()) >= -1e-6 * float(abs(b).max()), dof
 
 
+#: Undamped natural frequencies of the stored database (rad/s), from det(C - w^2 (M + A(w))) = 0 per DOF.
+#: Pinned to 1 %: they move only with the craft or the database. Plausibility: heave and pitch periods of
+#: 8.8 s and 14.7-16.2 s for a SWATH of 2,300 t, whose small waterplane puts them below the seaway's peak.
+NATURAL = {0.0: {"Heave": 0.7150, "Pitch": 0.4287}, 10.0: {"Heave": 0.7150, "Pitch": 0.3874}}
+
+
 def test_natural_frequencies_plausible(ds):
-    """Heave and pitch natural frequencies of a SWATH of about 2,000-3,000 t: periods of some 7-20 s."""
+    """Heave and pitch natural frequencies at 0 and 10 kn, pinned to 1 %; pitch falls with speed (STF terms)."""
     for s in (0.0, 10.0):
         wn = hydro.natural_frequencies(ds, s)
-        print(f"{s:g} kn natural frequencies (rad/s): heave {wn['Heave']:.3f}, pitch {wn['Pitch']:.3f}")
-        assert 0.4 < wn["Heave"] < 1.0 and 0.25 < wn["Pitch"] < 0.9
+        print(f"{s:g} kn natural frequencies (rad/s): heave {wn['Heave']:.4f}, pitch {wn['Pitch']:.4f}")
+        for dof in ("Heave", "Pitch"):
+            assert wn[dof] == pytest.approx(NATURAL[s][dof], rel=0.01), (s, dof)
+    assert hydro.natural_frequencies(ds, 10.0)["Pitch"] < hydro.natural_frequencies(ds, 0.0)["Pitch"]
 
 
 def test_haskind_agrees_with_diffraction(ds):

@@ -14,7 +14,7 @@ def test_nfd_benchmark_layout():
     assert not case["methods"]["fixed_point"]["converged"]      # gain > 1: it must fail
     for m in ("report", "anderson", "newton_krylov"):
         row = case["methods"][m]
-        assert row["converged"] and row["iterations"] > 0 and row["seconds_median"] > 0
+        assert row["converged"] and row["iterations"] > 0      # speed is the benchmark's output, not a test
         assert row["residual"] <= 1e-8 and row["max_rel_diff"] < 1e-6
     assert case["fastest"] in nfd.METHODS
     json.dumps(out)                                              # plain types only

@@ -67,11 +67,18 @@ def test_motion_below_the_lowest_wave(results):
 
 
 def test_report_headline_claim(results):
-    """The report: eq. lin. disagrees at heave resonance by ~11 % at 10 kn and ~35 % at 0 kn.
-    Asserted qualitatively: larger at 0 kn, and both more than a few per cent."""
+    """The report: eq. lin. disagrees at heave resonance by ~11 % at 10 kn and ~35 % at 0 kn. This
+    reconstruction gives 8.35 % and 18.41 % (seed 1): larger at 0 kn, as the report says, and smaller than the
+    report's (the book says so and shows both). Pinned to 0.1 percentage point: the 0 kn hull-lift factor
+    2/pi -> 8/(3 pi) moves the 0 kn value by 0.42 points, a drag factor of 1.1 by more; the solve is
+    deterministic (seeded phases), so only a change of the model or the data moves them."""
     d1 = results["scenario1"].attrs["eqlin_discrepancy_heave_resonance"]
     d3 = results["scenario3"].attrs["eqlin_discrepancy_heave_resonance"]
-    assert d1 > 0.03 and d3 > 0.03 and d3 > d1
+    assert d1 == pytest.approx(0.0835, abs=1e-3)
+    assert d3 == pytest.approx(0.1841, abs=1e-3)
+    assert d3 > d1
+    for name in ("scenario1", "scenario3"):
+        assert results[name].attrs["heave_resonance_omega"] == pytest.approx(0.7225, abs=1e-9)
 
 
 def test_describing_function_is_right_for_one_wave():

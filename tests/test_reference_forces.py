@@ -1,0 +1,184 @@
+"""Eqs 16-27 for hull sections and fins at random states, written here from the report and report-notes.md.
+
+Independent reference: nothing of swathlib is used to compute the expected values (only its constants'
+*values* are retyped: rho = 1031.9 as printed, g = 9.80665). The reference follows report-notes.md:
+
+* orbital velocities of a head-sea component zeta = a sin(w_e t + k x + gamma):
+  zeta_X' = -a w e^{kz} sin(...), zeta_Z' = +a w e^{kz} cos(...), k = w^2/g, w_e = w + w^2 U0/g;
+* eqs 18-19 reconstructed as eqs 24-25: V1 = -U0 cos th + Z0' sin th - zZ' sin th + zX' cos th,
+  V2 = -U0 sin th - Z0' cos th + X th' + zZ' cos th + zX' sin th; V^2 = V1^2 + V2^2 (eqs 20, 26);
+* the angle of attack alpha = atan2(V2, -V1) (eqs 21, 27 corrected), minus the fin deflection delta;
+* eq 16 L = 1/2 rho V^2 A a0 sin a |cos a|, eq 17 D = 1/2 rho V^2 A C_D sin a |sin a|,
+  eq 22 L = 1/2 rho V^2 A C_La sin a, eq 23 D = 1/2 rho A C_D V^2 sin a |sin a|;
+* heave force sum(L + D), pitch moment -sum x (L + D) (bow-down positive); at U0 = 0 the fin lift is off
+  (the project's reading of "the fins are not force effectors"), the fin drag kept.
+
+Tolerance 1e-10 relative to the largest force: the two computations differ only by round-off.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from swathlib import forces
+
+RHO, G = 1031.9, 9.80665
+KNOT = 1852.0 / 3600.0
+
+# two hull sections on each hull and a forward and an aft fin (areas, coefficients as in the report)
+KIND = ["hull", "hull", "hull", "hull", "fin", "fin"]
+X = np.array([-30.0, 12.0, -30.0, 12.0, 24.7, -25.5])
+Y = np.array([11.0, 11.0, -11.0, -11.0, 8.0, -8.0])
+Z = np.array([-6.5, -6.5, -6.5, -6.5, -6.0, -6.0])
+AREA = np.array([7.3, 6.9, 7.3, 6.9, 8.05, 24.03])
+CL = np.array([0.07, 0.07, 0.07, 0.07, 4.38, 3.4])
+CD = np.array([0.5, 0.5, 0.5, 0.5, 1.2, 1.2])
+FIN_ROW = np.array([-1, -1, -1, -1, 1, 3])           # the deflection rows (report's R = 2 and R = 4)
+
+A_W = np.array([0.7, 1.0, 0.45])
+OMEGA_E = np.array([0.55, 0.7225, 1.0625])
+
+
+def _wave_frequency(we, U):
+    return we if U == 0 else (-1.0 + np.sqrt(1.0 + 4.0 * U * we / G)) * G / (2.0 * U)
+
+
+def reference(t, state, U, gamma, delta=None, omega_e=OMEGA_E, a_w=A_W):
+    """(lift, drag) per element (..., n_el, nt) and (heave force, pitch moment) (..., 2, nt) from eqs 16-27.
+
+    ``state`` = (Z0, theta, Z0', theta'), each (..., nt); ``delta`` (..., 4, nt) the fin deflections by row."""
+    z0, th, z0d, thd = (np.asarray(s, dtype=float)[..., None, :] for s in state)     # (..., 1, nt)
+    t = np.atleast_1d(t)
+    w = _wave_frequency(omega_e, U)
+    k = w * w / G
+    xe, ze = X[:, None], Z[:, None]                                                   # (n_el, 1)
+    zx = np.zeros((X.size, t.size))
+    zz = np.zeros((X.size, t.size))
+    for i in range(len(omega_e)):                       # sum over the wave components, at each element
+        arg = omega_e[i] * t[None, :] + k[i] * xe + gamma[i]
+        mag = a_w[i] * w[i] * np.exp(k[i] * ze)
+        zx = zx - mag * np.sin(arg)
+        zz = zz + mag * np.cos(arg)
+    v1 = -U * np.cos(th) + z0d * np.sin(th) - zz * np.sin(th) + zx * np.cos(th)
+    v2 = -U * np.sin(th) - z0d * np.cos(th) + xe * thd + zz * np.cos(th) + zx * np.sin(th)
+    vsq = v1 * v1 + v2 * v2
+    a = np.arctan2(v2, -v1)
+    q = 0.5 * RHO * vsq * AREA[:, None]
+    fin = np.array([kind == "fin" for kind in KIND])[:, None]
+    if delta is not None:
+        rows = np.where(FIN_ROW >= 0, FIN_ROW, 0)
+        a = a - np.where(fin, np.asarray(delta)[..., rows, :], 0.0)
+    hull_lift = q * CL[:, None] * np.sin(a) * np.abs(np.cos(a))
+    fin_lift = 0.0 * q if U == 0 else q * CL[:, None] * np.sin(a)
+    lift = np.where(fin, fin_lift, hull_lift)
+    drag = q * CD[:, None] * np.sin(a) * np.abs(np.sin(a))
+    total = lift + drag
+    return lift, drag, np.stack([total.sum(axis=-2), -(xe * total).sum(axis=-2)], axis=-2)
+
+
+def _state(rng, nt, big=False):
+    s = 3.0 if big else 1.0
+    return (rng.normal(0, 0.8 * s, nt), rng.normal(0, 0.03 * s, nt), rng.normal(0, 0.9 * s, nt),
+            rng.normal(0, 0.02 * s, nt))
+
+
+def _library(U, gamma, t, delta=None, omega_e=OMEGA_E, a_w=A_W):
+    el = forces.Elements.from_arrays(KIND, X, Y, Z, AREA, CL, CD, fin_index=FIN_ROW)
+    waves = forces.Waves.head_seas(a_w, omega_e, U, gamma)
+    return forces.ViscousForces(el, waves, U, t, delta=delta)
+
+
+@pytest.mark.parametrize("speed_knots", [0.0, 10.0])
+@pytest.mark.parametrize("seed", [1, 2, 3])
+@pytest.mark.parametrize("big", [False, True])
+def test_forces_at_random_states(speed_knots, seed, big):
+    """Heave force, pitch moment, and each element's lift and drag, at random (incl. large-angle) states."""
+    rng = np.random.default_rng(seed)
+    U = speed_knots * KNOT
+    t = np.sort(rng.uniform(0, 150, 40))
+    gamma = rng.uniform(0, 2 * np.pi, 3)
+    z0, th, z0d, thd = _state(rng, t.size, big)
+    model = _library(U, gamma, t)
+    x, v = np.array([z0, th]), np.array([z0d, thd])
+    lift, drag, total = reference(t, (z0, th, z0d, thd), U, gamma)
+    scale = np.abs(total).max(axis=1, keepdims=True)
+    np.testing.assert_allclose(model(t, x, v), total, rtol=0, atol=1e-10 * scale.max())
+    parts = model.breakdown(t, x, v)
+    np.testing.assert_allclose(parts.lift, lift, rtol=0, atol=1e-10 * np.abs(lift).max())
+    np.testing.assert_allclose(parts.drag, drag, rtol=0, atol=1e-10 * np.abs(drag).max())
+    if speed_knots == 0:
+        assert np.all(parts.lift[4:] == 0)          # fins: no lift at zero speed
+        assert np.any(parts.drag[4:] != 0)          # but their cross-flow drag
+
+
+@pytest.mark.parametrize("seed", [4, 5])
+def test_forces_with_fin_deflection(seed):
+    """10 kn with every fin deflected (rows 0..3, different angles of both signs), to +-20 deg."""
+    rng = np.random.default_rng(seed)
+    U = 10 * KNOT
+    t = np.sort(rng.uniform(0, 150, 30))
+    gamma = rng.uniform(0, 2 * np.pi, 3)
+    state = _state(rng, t.size)
+    delta = rng.uniform(-0.35, 0.35, (4, t.size))
+    model = _library(U, gamma, t, delta=delta)
+    x, v = np.array(state[:2]), np.array(state[2:])
+    lift, drag, total = reference(t, state, U, gamma, delta)
+    np.testing.assert_allclose(model(t, x, v), total, rtol=0, atol=1e-10 * np.abs(total).max())
+    parts = model.breakdown(t, x, v)
+    np.testing.assert_allclose(parts.lift, lift, rtol=0, atol=1e-10 * np.abs(lift).max())
+    np.testing.assert_allclose(parts.drag, drag, rtol=0, atol=1e-10 * np.abs(drag).max())
+    # the call-time override gives the same
+    plain = _library(U, gamma, t)
+    np.testing.assert_allclose(plain(t, x, v, delta=delta), total, rtol=0, atol=1e-10 * np.abs(total).max())
+
+
+def test_positive_deflection_pushes_down():
+    """delta > 0 (trailing edge up) in steady forward motion in still water gives a downward fin force."""
+    U, t = 10 * KNOT, np.zeros(1)
+    el = forces.Elements.from_arrays(["fin"], [20.0], 0.0, -6.0, 8.05, 4.38, 1.2, fin_index=[0])
+    model = forces.ViscousForces(el, None, U, t, delta=np.full((4, 1), 0.1))
+    f = model(t, np.zeros((2, 1)), np.zeros((2, 1)))
+    expect = 0.5 * RHO * U * U * 8.05 * (4.38 * math.sin(-0.1) + 1.2 * math.sin(-0.1) * abs(math.sin(-0.1)))
+    assert f[0, 0] == pytest.approx(expect, rel=1e-12) and f[0, 0] < 0
+    assert f[1, 0] == pytest.approx(-20.0 * expect, rel=1e-12)
+
+
+@pytest.mark.parametrize("speed", [0.0, 5.0])
+def test_element_laws(speed):
+    """relative_velocity, angle_of_attack, hull_section_forces, fin_forces against the formulas, elementwise."""
+    rng = np.random.default_rng(9)
+    n = 50
+    x, th, z0d, thd = rng.uniform(-30, 30, n), rng.normal(0, 0.2, n), rng.normal(0, 1, n), rng.normal(0, 0.05, n)
+    zx, zz = rng.normal(0, 1, n), rng.normal(0, 1, n)
+    v1 = -speed * np.cos(th) + z0d * np.sin(th) - zz * np.sin(th) + zx * np.cos(th)
+    v2 = -speed * np.sin(th) - z0d * np.cos(th) + x * thd + zz * np.cos(th) + zx * np.sin(th)
+    va, vn = forces.relative_velocity(x, speed, z0d, th, thd, zx, zz)
+    np.testing.assert_allclose(va, v1, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(vn, v2, rtol=0, atol=1e-12)
+    d = rng.normal(0, 0.2, n)
+    a = np.arctan2(v2, -v1)
+    np.testing.assert_allclose(forces.angle_of_attack(v1, v2, d), a - d, rtol=0, atol=1e-14)
+    vsq = v1 ** 2 + v2 ** 2
+    lift, drag = forces.hull_section_forces(v1, v2, 7.0, 0.07, 0.5)
+    np.testing.assert_allclose(lift, 0.5 * RHO * vsq * 7.0 * 0.07 * np.sin(a) * np.abs(np.cos(a)), atol=1e-9)
+    np.testing.assert_allclose(drag, 0.5 * RHO * vsq * 7.0 * 0.5 * np.sin(a) * np.abs(np.sin(a)), atol=1e-9)
+    lift, drag = forces.fin_forces(v1, v2, 8.05, 4.38, 1.2, delta=d)
+    np.testing.assert_allclose(lift, 0.5 * RHO * vsq * 8.05 * 4.38 * np.sin(a - d), atol=1e-8)
+    np.testing.assert_allclose(drag, 0.5 * RHO * vsq * 8.05 * 1.2 * np.sin(a - d) * np.abs(np.sin(a - d)), atol=1e-8)
+
+
+def test_wave_orbital_velocity_in_the_model():
+    """Still craft at 10 kn: the force comes only from the waves; the hull element sees the orbital velocity
+    of report-notes at its (x, z). Checked through the force of a single hull section of pure drag."""
+    U = 10 * KNOT
+    t = np.linspace(0, 60, 25)
+    gamma = np.array([0.3, 1.1, 2.0])
+    el = forces.Elements.from_arrays(["hull"], [7.0], 0.0, -5.0, 1.0, 0.0, 1.0)
+    model = forces.ViscousForces(el, forces.Waves.head_seas(A_W, OMEGA_E, U, gamma), U, t)
+    f = model(t, np.zeros((2, t.size)), np.zeros((2, t.size)))
+    w = _wave_frequency(OMEGA_E, U)
+    k = w * w / G
+    arg = OMEGA_E[:, None] * t + (k * 7.0 + gamma)[:, None]
+    zz = np.sum((A_W * w * np.exp(-5.0 * k))[:, None] * np.cos(arg), axis=0)
+    np.testing.assert_allclose(f[0], 0.5 * RHO * zz * np.abs(zz), rtol=1e-10, atol=1e-9)
+    np.testing.assert_allclose(f[1], -7.0 * f[0], rtol=1e-12, atol=1e-9)
