@@ -8,7 +8,7 @@ VENDOR := book/_vendor/.stamp
 export CAPYTAINE_CACHE_DIR ?= $(CURDIR)/.cache/capytaine
 
 
-.PHONY: book test setup chromium clean
+.PHONY: book test setup chromium clean mutants
 
 # The virtual environment, from the pinned environment.txt, with swathlib installed (editable).
 $(STAMP): environment.txt pyproject.toml
@@ -39,6 +39,13 @@ book: $(STAMP) $(VENDOR)
 
 test: book chromium
 	$(BIN)/python -m pytest -n 2 --dist loadgroup
+
+# Mutation testing of the physics modules (mutmut; one worker, nice 15; copies under $$MUTANTS_DIR, never the repo).
+# Not part of `make test`. `make mutants MODULES="forces controller"` for a subset.
+MODULES ?=
+mutants: $(STAMP)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r tests/mutation/requirements.txt
+	$(BIN)/python tests/mutation/mutants.py $(MODULES)
 
 clean:
 	rm -rf _build

@@ -1,0 +1,146 @@
+"""Mutation testing of the physics modules with mutmut (``make mutants``; not part of ``make test``).
+
+For each module, a fresh copy of the repository's ``swathlib/``, ``tests/``, ``data/`` and ``pyproject.toml`` is
+made under ``$MUTANTS_DIR/<module>`` (default ``/tmp/swathlib-mutants``), with a ``setup.cfg`` that tells mutmut
+to mutate that module only and to run the module's fast test subset (:data:`SUBSETS`: the tests that cover it,
+seconds each; the whole suite is far too slow for mutants). mutmut then maps each test to the functions it calls
+and runs, for each mutant, only the tests that reach the mutated function. One worker, ``nice -n 15``: the
+machine is shared. The repository itself is never modified.
+
+    python tests/mutation/mutants.py [module ...]        # default: every module of SUBSETS, in priority order
+
+Prints, per module, killed / survived / other, the score and the survivors, and writes
+``$MUTANTS_DIR/<module>/summary.json``. Equivalent mutants (a change that cannot alter any result) are listed
+with the reason in :data:`EQUIVALENT` and counted apart.
+"""
+from __future__ import annotations
+
+import json
+import re
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+WORK = Path(os.environ.get("MUTANTS_DIR", "/tmp/swathlib-mutants"))
+MUTMUT = Path(sys.executable).with_name("mutmut")
+
+#: module -> the tests that cover it (fast: a few seconds each). Priority order.
+SUBSETS = {
+    "forces": ["test_forces_elements.py", "test_forces_model.py", "test_reference_forces.py",
+               "test_timedomain_forces.py"],
+    "controller": ["test_controller_lag.py", "test_controller_periodic.py", "test_report_numbers.py",
+                   "test_reference_controller.py"],
+    "eqlin": ["test_eqlin_describing_function.py", "test_reference_eqlin_constants.py"],
+    "seaway": ["test_seaway_spectrum.py", "test_consistency_with_appendix_a.py", "test_reference_forces.py"],
+    "spectral": ["test_spectral_grid.py", "test_reference_nfd_residual.py", "test_nfd_linear_limit.py"],
+    "nfd": ["test_nfd_methods.py", "test_nfd_linear_limit.py", "test_nfd_consistency_with_solve_ivp.py",
+            "test_reference_nfd_residual.py"],
+    "linear": ["test_linear_transfer.py", "test_nfd_linear_limit.py", "test_reference_time_domain.py"],
+    "timedomain": ["test_timedomain_kernel.py", "test_timedomain_synthetic.py", "test_timedomain_forces.py",
+                   "test_reference_time_domain.py", "test_reference_radiation_memory.py"],
+}
+
+#: mutant name -> why it is equivalent (cannot change any result). Filled from the survivors' review.
+EQUIVALENT: dict[str, str] = {}
+
+_STRING = re.compile(r"""(?:[rbf]?"(?:[^"\\]|\\.)*"|[rbf]?'(?:[^'\\]|\\.)*')""")
+_MESSAGE_LINE = re.compile(r"""raise |Error\(|^\s*f?["']|_positive\(|_finite\(""")
+
+
+def _diff(dest: Path, name: str) -> tuple[list[str], list[str]]:
+    out = subprocess.run([str(MUTMUT), "show", name], cwd=dest, capture_output=True, text=True).stdout
+    minus = [ln[1:] for ln in out.splitlines() if ln.startswith("-") and not ln.startswith("---")]
+    plus = [ln[1:] for ln in out.splitlines() if ln.startswith("+") and not ln.startswith("+++")]
+    return minus, plus
+
+
+def is_message_text(minus: list[str], plus: list[str]) -> bool:
+    """A mutant that changes only the text of an error message (a string or None in a raise, a message
+    continuation line or the name/unit argument of a validation helper): the error is still raised."""
+    if not minus or len(minus) != len(plus):
+        return False
+    norm = lambda ln: _STRING.sub('""', ln).replace("None", '""')
+    return all(_MESSAGE_LINE.search(m) and norm(m) == norm(p) for m, p in zip(minus, plus))
+
+
+def _copy(dest: Path, module: str):
+    if dest.exists():
+        shutil.rmtree(dest)
+    dest.mkdir(parents=True)
+    for name in ("swathlib", "tests", "data"):
+        shutil.copytree(ROOT / name, dest / name, ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    shutil.copy2(ROOT / "pyproject.toml", dest / "pyproject.toml")
+    tests = [f"tests/{t}" for t in SUBSETS[module] if (ROOT / "tests" / t).exists()]
+    (dest / "setup.cfg").write_text(
+        "[mutmut]\n"
+        "source_paths = swathlib\n"
+        f"only_mutate = swathlib/{module}.py\n"
+        "also_copy = data\n"
+        "pytest_add_cli_args = -p no:cacheprovider -p no:xdist\n"
+        "pytest_add_cli_args_test_selection =\n" + "".join(f"    {t}\n" for t in tests))
+
+
+def _status(dest: Path) -> dict[str, str]:
+    out = subprocess.run([str(MUTMUT), "results", "--all", "true"], cwd=dest, capture_output=True, text=True).stdout
+    status = {}
+    for line in out.splitlines():
+        if ":" in line:
+            name, _, st = line.strip().rpartition(":")
+            status[name.strip()] = st.strip()
+    return status
+
+
+def run(module: str, *, fresh: bool = True) -> dict:
+    dest = WORK / module
+    if fresh:
+        _copy(dest, module)
+    env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1", MPLBACKEND="Agg")
+    if fresh:
+        subprocess.run(["nice", "-n", "15", str(MUTMUT), "run", "--max-children", "1"], cwd=dest, env=env,
+                       stdout=open(dest / "mutmut.log", "w"), stderr=subprocess.STDOUT)
+    status = _status(dest)
+    killed = sorted(n for n, s in status.items() if s == "killed")
+    survived_all = sorted(n for n, s in status.items() if s == "survived" and n not in EQUIVALENT)
+    diffs = {n: _diff(dest, n) for n in survived_all}
+    message = [n for n in survived_all if is_message_text(*diffs[n])]
+    survived = [n for n in survived_all if n not in message]
+    equivalent = sorted(n for n, s in status.items() if n in EQUIVALENT)
+    other = {n: s for n, s in status.items() if s not in ("killed", "survived")}
+    # timeouts count as killed (the mutant hangs the tests), as mutmut itself reports them
+    caught = len(killed) + sum(1 for s in other.values() if s == "timeout")
+    judged = caught + len(survived) + len(message)
+    summary = {"module": module, "tests": SUBSETS[module], "killed": len(killed), "timeout": caught - len(killed),
+               "survived": survived, "survived_message_text": message,
+               "equivalent": {n: EQUIVALENT[n] for n in equivalent}, "other": other,
+               "score_pct": round(100.0 * caught / judged, 1) if judged else None,
+               "score_pct_without_message_text": round(100.0 * caught / (judged - len(message)), 1) if judged else None,
+               "diffs": {n: diffs[n] for n in survived}}
+    (dest / "summary.json").write_text(json.dumps(summary, indent=1, ensure_ascii=False))
+    print(f"{module}: {len(killed)} killed, {caught - len(killed)} timeout, {len(survived)} survived, "
+          f"{len(message)} survived in message text only, {len(equivalent)} listed equivalent; score "
+          f"{summary['score_pct']} % of non-equivalent ({summary['score_pct_without_message_text']} % without the "
+          f"message-text mutants)")
+    for n in survived:
+        print(f"  survived: {n}: {' | '.join(diffs[n][0])} -> {' | '.join(diffs[n][1])}")
+    return summary
+
+
+def main(argv=None) -> int:
+    args = list(argv if argv is not None else sys.argv[1:])
+    fresh = "--report-only" not in args       # --report-only: summarise an existing run again
+    modules = [a for a in args if a != "--report-only"] or list(SUBSETS)
+    unknown = [m for m in modules if m not in SUBSETS]
+    if unknown:
+        print(f"unknown module(s) {unknown}; choose from {list(SUBSETS)}", file=sys.stderr)
+        return 2
+    for m in modules:
+        run(m, fresh=fresh)
+        sys.stdout.flush()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
