@@ -20,7 +20,8 @@ convention: a load ``|F| sin(omega_e t + arg F)`` for the wave ``sin(omega_e t)`
 
 The fit is a reproducible script (``python -m swathlib.fitting``, about 17 minutes); its result
 is stored in ``data/craft_fit.json`` and the craft description it implies in ``data/swath6a.toml``.
-:func:`misfit_table` and :func:`plot_excitation_vs_report` are for the book.
+:func:`misfit_table` and :func:`excitation_vs_report` are for the book (the figure is
+:func:`swathlib.plots.plot_excitation_vs_report`).
 """
 from __future__ import annotations
 
@@ -42,7 +43,7 @@ os.environ.setdefault("CAPYTAINE_CACHE_DIR", str(DATA_DIR.parent / ".cache" / "c
 
 __all__ = ["report_excitation", "fast_excitation", "capytaine_excitation", "misfit_table",
            "misfit_summary", "TARGETS", "SUSPECT_PHASES", "load_fit", "fit", "FIT_PATH",
-           "plot_excitation_vs_report", "excitation_vs_report", "database_excitation_at_report",
+           "excitation_vs_report", "database_excitation_at_report",
            "computed_at_report", "CapytaineModel", "run_fit", "EvaluationBudget"]
 
 LOG = logging.getLogger(__name__)
@@ -445,30 +446,3 @@ def excitation_vs_report(ds=None) -> xr.Dataset:
                        "omega_table": (("speed_knots", "component"), w_tab)},
                       coords={"speed_knots": list(SPEEDS_KNOTS), "omega": sub.omega.values, "load": ["force", "moment"],
                               "component": np.arange(1, n + 1)})
-
-
-def plot_excitation_vs_report(ax=None, ds=None):
-    """Magnitude and phase of the computed excitation (lines) against Appendix A (markers).
-
-    ``ax``: a 2 x 2 array of matplotlib axes (rows: magnitude, phase; columns: force, moment), made
-    if None. Returns the axes.
-    """
-    import matplotlib.pyplot as plt
-
-    d = excitation_vs_report(ds)
-    if ax is None:
-        _, ax = plt.subplots(2, 2, figsize=(10, 6), sharex=True, constrained_layout=True)
-    for j, (load, unit) in enumerate((("force", "N/m"), ("moment", "N m/m"))):
-        for s, color in zip(SPEEDS_KNOTS, ("C0", "C3")):
-            c = d.computed.sel(speed_knots=s, load=load).values
-            p = d.printed.sel(speed_knots=s, load=load).values
-            w = d.omega_table.sel(speed_knots=s).values
-            ax[0, j].plot(d.omega, np.abs(c), color=color, label=f"Capytaine, {s:g} kn")
-            ax[0, j].plot(w, np.abs(p), "o", color=color, mfc="none", label=f"report, {s:g} kn")
-            ax[1, j].plot(d.omega, np.angle(c), color=color)
-            ax[1, j].plot(w, np.angle(p), "o", color=color, mfc="none")
-        ax[0, j].set_ylabel(f"|{load}| ({unit})")
-        ax[1, j].set_ylabel("phase (rad)")
-        ax[1, j].set_xlabel("encounter frequency (rad/s)")
-    ax[0, 0].legend(fontsize="small")
-    return ax

@@ -1,0 +1,45 @@
+"""Figures: one function per figure of the report (Figs 1-14) and of the book.
+
+Every function takes data (or computes it from swathlib) and returns a matplotlib Figure; none
+writes files (except :func:`save_figure` and :func:`readme_figure`, which say so). Units on the axes
+are those a seakeeping engineer reads (m, deg, rad/s).
+
+One module per group of chapters, every name re-exported here (``plots.fig4_heave_amplitude(...)``):
+
+- :mod:`.seaway`: chapter 3 and the introduction (Fig. 14, sine waves, encounter frequency);
+- :mod:`.craft`: chapters 2 and 4 (transfer functions, mesh, coefficients, excitation, radiation kernel);
+- :mod:`.forces`: chapter 5 (Fig. 1, angle of attack, lift and drag, force along the hull, damping);
+- :mod:`.controller`: chapter 6 (Fig. 2, controller response, Tustin step);
+- :mod:`.nfd`: chapter 7 (Fig. 3, loop gain, convergence histories, spectrum by bin class);
+- :mod:`.results`: chapters 8-11 (Figs 4-13, equivalent-linearization spread);
+- :mod:`.study`: chapter 12 (convergence map, ensembles, sweep scaling);
+- :mod:`._common`: what they share (DOF labels and units, saving a figure, flowchart blocks).
+"""
+from __future__ import annotations
+
+from ._common import save_figure
+from .controller import controller_response, fig2_controller_flowchart, tustin_step_response
+from .craft import (hull_mesh, hydro_coefficients, plot_excitation_vs_report, plot_radiation_fit,
+                    plot_radiation_kernel, transfer_functions)
+from .forces import (angle_of_attack_printed_vs_used, damping_comparison, fig1_velocity_vectors, force_along_hull,
+                     lift_drag_laws)
+from .nfd import convergence_histories, fig3_nfd_flowchart, loop_gain_by_frequency, nfd_spectrum
+from .results import (eqlin_discrepancy_spread, fig4_heave_amplitude, fig5_heave_phase, fig6_pitch_amplitude,
+                      fig7_pitch_phase, fig8_heave_amplitude, fig9_heave_phase, fig10_pitch_amplitude,
+                      fig11_pitch_phase, fig12_fin_order_and_angle, fig13_heave_with_and_without_controller,
+                      response_figure)
+from .seaway import encounter_mapping, fig14_spectra, readme_figure, sine_wave_approximation
+from .study import (convergence_map, ensemble_discrepancy, ensemble_significant, ensemble_spectra,
+                    loop_gain_boundary, sweep_scaling)
+
+__all__ = ["fig14_spectra", "save_figure", "readme_figure", "sine_wave_approximation", "encounter_mapping",
+           "fig2_controller_flowchart", "controller_response", "tustin_step_response",
+           "fig1_velocity_vectors", "fig3_nfd_flowchart", "plot_radiation_fit", "plot_radiation_kernel",
+           "response_figure", "fig4_heave_amplitude", "fig5_heave_phase", "fig6_pitch_amplitude",
+           "fig7_pitch_phase", "fig8_heave_amplitude", "fig9_heave_phase", "fig10_pitch_amplitude",
+           "fig11_pitch_phase", "fig12_fin_order_and_angle", "fig13_heave_with_and_without_controller",
+           "transfer_functions", "angle_of_attack_printed_vs_used", "lift_drag_laws", "force_along_hull",
+           "damping_comparison", "loop_gain_by_frequency", "convergence_histories", "nfd_spectrum",
+           "hull_mesh", "hydro_coefficients", "eqlin_discrepancy_spread", "convergence_map",
+           "loop_gain_boundary", "ensemble_spectra", "ensemble_discrepancy", "ensemble_significant",
+           "sweep_scaling", "plot_excitation_vs_report"]
