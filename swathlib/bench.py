@@ -151,10 +151,6 @@ def format_nfd_benchmark(result):
     return "\n".join(lines)
 
 
-if __name__ == "__main__":
-    print(format_nfd_benchmark(nfd_benchmark()))
-
-
 def scenario_benchmark(scenario="scenario3", repeats=5) -> dict:
     """NFD against the time domain on one of the report's scenarios, in one process (contract: ``bench``).
 

@@ -196,7 +196,7 @@ def load(path: Path | str | None = None) -> Craft:
         with open(path, "rb") as fh:
             tree = tomllib.load(fh)
     except FileNotFoundError:
-        raise CraftError(f"{where}: no such file; rebuild it with `python -m swathlib.fitting`") from None
+        raise CraftError(f"{where}: no such file; rebuild it with `python -m swathlib fit`") from None
     except tomllib.TOMLDecodeError as e:
         raise CraftError(f"{where}: not valid TOML ({e})") from None
     tree.pop("meta", None)
@@ -377,7 +377,7 @@ def write_from_fit(fit: dict | None = None, path: Path | str | None = None) -> P
     fit = fit or fitting.load_fit()
     g = Geometry(**fit["geometry"])
     header = ("SWATH 6A, reconstructed (swathlib issue 3). Written by swathlib.craft.write_from_fit from\n"
-              "data/craft_fit.json (python -m swathlib.fitting); do not edit by hand. SI units throughout.\n"
+              "data/craft_fit.json (python -m swathlib fit); do not edit by hand. SI units throughout.\n"
               "Every entry: value, unit, source (report | fitted | assumed), note.\n"
               "Frame of the report: origin on the mean free surface at the reference point, x forward, y port, z up;\n"
               "pitch theta positive bow-down.")

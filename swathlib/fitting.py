@@ -18,7 +18,7 @@ convention: a load ``|F| sin(omega_e t + arg F)`` for the wave ``sin(omega_e t)`
 - :func:`capytaine_excitation`: Capytaine's diffraction solve plus the Froude-Krylov force, with
   Capytaine's approximate forward-speed model at 10 kn; it confirms and refines.
 
-The fit is a reproducible script (``python -m swathlib.fitting``, about 17 minutes); its result
+The fit is a reproducible script (``python -m swathlib fit``, about 17 minutes); its result
 is stored in ``data/craft_fit.json`` and the craft description it implies in ``data/swath6a.toml``.
 :func:`misfit_table` and :func:`plot_excitation_vs_report` are for the book.
 """
@@ -379,31 +379,8 @@ def load_fit(path: Path | str = FIT_PATH) -> dict:
     """The stored fit result (``data/craft_fit.json``)."""
     path = Path(path)
     if not path.exists():
-        raise FileNotFoundError(f"{path}: no stored fit; run `python -m swathlib.fitting` to make it")
+        raise FileNotFoundError(f"{path}: no stored fit; run `python -m swathlib fit` to make it")
     return json.loads(path.read_text())
-
-
-def main(argv=None) -> int:
-    import argparse
-
-    ap = argparse.ArgumentParser(prog="python -m swathlib.fitting", description=run_fit.__doc__.splitlines()[0])
-    ap.add_argument("--out", default=str(FIT_PATH))
-    ap.add_argument("--max-evaluations", type=int, default=50)
-    ap.add_argument("--polish-evaluations", type=int, default=16)
-    ap.add_argument("--no-craft", action="store_true", help="do not rewrite data/swath6a.toml")
-    a = ap.parse_args(argv)
-    logging.basicConfig(level=logging.WARNING, format="%(asctime)s %(name)s %(message)s")
-    LOG.setLevel(logging.INFO)
-    res = run_fit(a.out, max_evaluations=a.max_evaluations, polish_evaluations=a.polish_evaluations, progress_file=DATA_DIR.parent / ".cache" / "craft_fit.progress.json")
-    print(json.dumps(res["misfit"], indent=1))
-    if not a.no_craft:
-        from . import craft
-        craft.write_from_fit(res)
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
 
 
 # ---------------------------------------------------------------------------------- for the book
@@ -472,3 +449,7 @@ def plot_excitation_vs_report(ax=None, ds=None):
         ax[1, j].set_xlabel("encounter frequency (rad/s)")
     ax[0, 0].legend(fontsize="small")
     return ax
+
+
+if __name__ == "__main__":   # shim: `python -m swathlib.fitting` is `python -m swathlib fit`
+    import runpy, sys; sys.argv[1:1] = ["fit"]; runpy.run_module("swathlib", run_name="__main__")

@@ -396,25 +396,3 @@ def natural_frequencies(ds: xr.Dataset, speed_knots: float = 0.0) -> dict:
         k = int(np.flatnonzero((resid[1:] > 0) & (resid[:-1] <= 0))[0]) if np.any(resid[1:] > 0) else None
         out[dof] = float(np.interp(0.0, resid[k:k + 2], om[k:k + 2])) if k is not None else float("nan")
     return out
-
-
-def main(argv=None) -> int:
-    """``python -m swathlib.hydro [--out PATH] [--coarse]`` (the lead wires ``python -m swathlib hydro``)."""
-    import argparse
-    import sys
-
-    ap = argparse.ArgumentParser(prog="python -m swathlib hydro", description="rebuild the hydrodynamic database")
-    ap.add_argument("--out", default=None, help=f"output file (default {HYDRO_PATH})")
-    ap.add_argument("--coarse", action="store_true", help="coarse mesh and every 4th bin (about 20-30 s)")
-    a = ap.parse_args(argv)
-    try:
-        path = build_database(a.out, coarse=a.coarse, progress=True)
-    except (craft_mod.CraftError, hull.GeometryError, OSError) as e:
-        print(f"swathlib hydro: {e}", file=sys.stderr)
-        return 2
-    print(path)
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -390,30 +390,6 @@ def overrides(pairs) -> dict:
     return out
 
 
-def main_run(args) -> list[Path]:
-    """``python -m swathlib run {scenario1,scenario2,scenario3,all} [--out DIR] [--set NAME=VALUE ...]``."""
-    names = list(SCENARIOS) if args.scenario == "all" else [args.scenario]
-    unknown = [n for n in names if n not in SCENARIOS]
-    if unknown:
-        raise ValueError(f"unknown scenario {unknown[0]!r}: choose scenario1, scenario2, scenario3 or all")
-    changes = overrides(args.set)
-    chosen = [SCENARIOS[n].replace(**changes) for n in names]     # validate every override before solving
-    out_dir = Path(args.out) if args.out else RESULTS_DIR
-    craft, hydro_ds = craft_mod.load(), hydro.load()
-    written = []
-    for scn in chosen:
-        ds = run(scn, craft=craft, hydro_ds=hydro_ds)
-        path = io.write(ds, out_dir / f"{scn.name}.nc")
-        eq = ds.attrs["eqlin_discrepancy_heave_resonance"]
-        eq_text = ("not run (it cannot take the controller)" if np.isnan(eq)
-                   else f"off by {100 * eq:.1f} % at heave resonance")
-        print(f"{scn.name}: NFD ({ds.attrs['nfd_method']}) {ds.attrs['nfd_iterations']} iterations; "
-              f"time domain within {100 * ds.attrs['td_nfd_max_amplitude_rel_diff']:.2f} %; "
-              f"equivalent linearization {eq_text} -> {path}")
-        written.append(path)
-    return written
-
-
 def load_results(name: str, directory=None, *, check: bool = True, rtol: float = 1e-6) -> xr.Dataset:
     """A stored scenario result (``data/results/<name>.nc``), checked against the code.
 

@@ -31,7 +31,7 @@ second with *ensembles*; both are built on one point-problem builder and one swe
 * :func:`ensembles` -- the scenarios' headline results over many random-phase realisations, the
   NFD solves batched through the solver's leading batch axis.
 
-``python -m swathlib.study`` (or :func:`main`) writes ``data/results/convergence_map.nc`` and
+``python -m swathlib study`` writes ``data/results/convergence_map.nc`` and
 ``data/results/ensembles.nc``; the book (chapter 12) loads them with :func:`load`, which re-solves
 a couple of points to check that the files match the code.
 """
@@ -39,7 +39,6 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import json
 import logging
 import math
 import time
@@ -56,7 +55,7 @@ from .controller import FinController
 
 __all__ = ["build_point", "solve_point", "convergence_map", "predicted_fixed_point", "sweep",
            "ensembles", "ensemble_realization", "seed_point", "sweep_timing", "loop_gain_at", "significant_amplitude",
-           "load", "main", "GAMMA", "MAP_AXES"]
+           "load", "GAMMA", "MAP_AXES"]
 
 log = logging.getLogger(__name__)
 
@@ -507,11 +506,11 @@ def load(name: str, directory=None, *, check: bool = True, rtol: float = 1e-6) -
     """A stored study (``"convergence_map"`` or ``"ensembles"``), checked against direct calls.
 
     With ``check``, two points (the first and last of the map; realisations 0 and 1 of scenario 3)
-    are solved again; a mismatch means the file is stale (regenerate: ``python -m swathlib.study``).
+    are solved again; a mismatch means the file is stale (regenerate: ``python -m swathlib study``).
     """
     path = Path(directory or scenarios.RESULTS_DIR) / f"{name}.nc"
     if not path.exists():
-        raise FileNotFoundError(f"{path} is missing: run `python -m swathlib.study` to write it")
+        raise FileNotFoundError(f"{path} is missing: run `python -m swathlib study` to write it")
     ds = io.read(path)
     if not check:
         return ds
@@ -525,7 +524,7 @@ def load(name: str, directory=None, *, check: bool = True, rtol: float = 1e-6) -
             if (int(stored.converged) != int(r["anderson"]["converged"])
                     or int(stored.iterations) != r["anderson"]["iterations"]
                     or not math.isclose(float(stored.loop_gain), r["loop_gain"], rel_tol=rtol)):
-                raise ValueError(f"{path} does not match the code at {pt}: regenerate it with `python -m swathlib.study`")
+                raise ValueError(f"{path} does not match the code at {pt}: regenerate it with `python -m swathlib study`")
     else:
         for r in (0, 1):
             p = ensemble_realization(ds, "scenario3", r)
@@ -533,47 +532,8 @@ def load(name: str, directory=None, *, check: bool = True, rtol: float = 1e-6) -
             ref = ds.amplitude.sel(scenario="scenario3", simulation="nfd", realization=r).values[:X.shape[0]]
             if np.max(np.abs(np.abs(X) - ref)) > 1e-5 * np.max(ref):
                 raise ValueError(f"{path} does not match the code (realisation {r}): "
-                                 "regenerate it with `python -m swathlib.study`")
+                                 "regenerate it with `python -m swathlib study`")
     return ds
-
-
-def main(argv=None) -> int:
-    """``python -m swathlib.study [--out DIR] [--no-sweep-timing]``: write the convergence map and the ensembles
-    (and time a 2,000-solve sweep with 1 and 2 workers, stored in the ensembles' attributes)."""
-    import argparse
-
-    ap = argparse.ArgumentParser(prog="python -m swathlib.study", description=main.__doc__)
-    ap.add_argument("--out", default=None)
-    ap.add_argument("--no-sweep-timing", action="store_true")
-    args = ap.parse_args(argv)
-    out = Path(args.out) if args.out else scenarios.RESULTS_DIR
-    t0 = time.perf_counter()
-    cmap = convergence_map()
-    print(f"convergence map: {cmap.sizes} in {time.perf_counter() - t0:.1f} s")
-    t0 = time.perf_counter()
-    ens = ensembles()
-    print(f"ensembles: {ens.sizes['realization']} realisations x {ens.sizes['scenario']} scenarios "
-          f"in {time.perf_counter() - t0:.1f} s; NFD batch seconds {ens.nfd_batch_seconds.values.round(2)}")
-    if not args.no_sweep_timing:
-        st = sweep_timing()
-        for w, s in zip(st.workers.values, st.sweep_seconds.values):
-            print(f"sweep of {st.attrs['n_solves']} solves with {w} worker(s): {s:.1f} s")
-        ens.attrs.update(sweep_n_solves=st.attrs["n_solves"], sweep_scheduler=st.attrs["scheduler"],
-                         sweep_workers=json.dumps([int(w) for w in st.workers.values]),
-                         sweep_seconds=json.dumps([float(s) for s in st.sweep_seconds.values]))
-    elif (out / ENSEMBLE_FILE).exists():        # keep the previous timing (the book shows it)
-        old = io.read(out / ENSEMBLE_FILE).attrs
-        ens.attrs.update({k: old[k] for k in ("sweep_n_solves", "sweep_scheduler", "sweep_workers",
-                                              "sweep_seconds") if k in old})
-    print(io.write(cmap, out / MAP_FILE))
-    print(io.write(ens, out / ENSEMBLE_FILE))
-    return 0
-
-
-if __name__ == "__main__":
-    from swathlib.study import main as _main   # the module's own functions, picklable by the workers
-
-    raise SystemExit(_main())
 
 
 #: Points beyond the convergence map, chosen to break the methods (sea, drag or gain far past the report's).
@@ -600,3 +560,7 @@ def stress_points(points=STRESS_POINTS, max_iter: int = 200) -> pd.DataFrame:
             row[m] = r[m]["iterations"] if r[m]["converged"] else f"failed at {r[m]['iterations']}"
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+if __name__ == "__main__":   # shim: `python -m swathlib.study` is `python -m swathlib study`
+    import runpy, sys; sys.argv[1:1] = ["study"]; runpy.run_module("swathlib", run_name="__main__")
