@@ -32,6 +32,18 @@ a coefficient:
   coefficient for all frequencies from the standard deviation of the relative velocity over the
   whole seaway, ``c = 1/2 rho A C_D sqrt(8/pi) sigma_e`` (hull lift at 0 kn ``sqrt(2/pi) sigma``).
 
+The amplitude of linearization
+------------------------------
+Both rules set the coefficients from the relative velocities of a seaway. ``linearization_scale``
+(default 1) is the factor on the wave amplitudes (the forcing F_EXT and the orbital velocities)
+for which the coefficients are *set*; the linear response is then computed with those
+coefficients, frozen, for the printed waves. At 1 the coefficients are consistent with the
+response itself (the usual equivalent linearization). At ``1/sqrt(2)`` the drag is linearized for
+the sea that the spectrum describes (``sqrt(2 S d_omega)`` per wave), while the response and the
+nonlinear programs take the printed sine waves, whose variance is twice the spectrum's (chapter 3):
+a hypothesis for the report's 11 % and 35 % (:mod:`swathlib.discrepancy`). The frozen-coefficient
+response is linear in the input, so it is the scaled solution divided by the scale.
+
 The scenarios use the describing function for the report's comparison: it is what the report
 describes and criticises, and it gives each frequency a damping set by its own small velocity
 amplitude only, hence too little damping for a sum of sines -- the discrepancy the report
@@ -55,6 +67,7 @@ References
 """
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 
@@ -234,7 +247,8 @@ class EqlinResult:
 
     Attributes: ``omega`` (n,), ``X`` (n, d), ``t`` (nt,), ``x``, ``v`` (d, nt), ``coefficients``
     (n, m) the equivalent coefficient of each term at each bin (N s/m), ``residuals`` (the change
-    of X at each iteration), ``iterations``, ``method``, ``tol``, ``seconds``.
+    of X at each iteration), ``iterations``, ``method``, ``tol``, ``seconds``,
+    ``linearization_scale`` (the factor on the wave amplitudes that set the coefficients).
     """
 
     omega: np.ndarray
@@ -248,6 +262,7 @@ class EqlinResult:
     tol: float
     seconds: float
     converged: bool = True
+    linearization_scale: float = 1.0
 
     @property
     def iterations(self) -> int:
@@ -264,7 +279,8 @@ class EqlinResult:
                           "max_j ||X_j(new) - X_j(old)|| / ||X_j(new)||"})
         ds.attrs.update({"method": "equivalent_linearization", "linearization": self.method,
                          "tol": self.tol, "iterations": self.iterations, "converged": int(self.converged),
-                         "solve_seconds": self.seconds, "n_time": self.t.size})
+                         "solve_seconds": self.seconds, "n_time": self.t.size,
+                         "linearization_scale": self.linearization_scale})
         return ds
 
 
@@ -278,7 +294,7 @@ def _receptance_of(system, grid):
 
 def solve(system, grid: spectral.FrequencyGrid, f_ext, elements: forces.Elements, waves, speed: float, *,
           method="describing_function", controller=None, zero_speed_fins="drag", rho=RHO,
-          tol=1e-10, max_iter=500, relaxation=0.5) -> EqlinResult:
+          tol=1e-10, max_iter=500, relaxation=0.5, linearization_scale=1.0) -> EqlinResult:
     """Equivalent-linear heave and pitch in a sine-wave seaway (the report's linear program, ref. 3).
 
     Parameters
@@ -295,10 +311,16 @@ def solve(system, grid: spectral.FrequencyGrid, f_ext, elements: forces.Elements
     controller : None
         Equivalent linearization cannot take the fin controller: anything else raises
         :class:`ControllerNotSupported` (the report did not run scenario 2 with it).
+    linearization_scale : float > 0
+        Factor on the wave amplitudes (F_EXT and the orbital velocities) for which the equivalent
+        coefficients are set; the response is then the linear response to the printed waves with
+        those coefficients frozen (module note). 1 (default): coefficients consistent with the
+        response; ``1/sqrt(2)``: linearized for the spectrum's sea, ``sqrt(2 S d_omega)`` per wave.
 
     Returns
     -------
     EqlinResult
+        ``coefficients`` are those set at the scaled amplitudes.
     """
     if controller is not None:
         raise ControllerNotSupported(
@@ -307,22 +329,43 @@ def solve(system, grid: spectral.FrequencyGrid, f_ext, elements: forces.Elements
     H = _receptance_of(system, grid)
     if H.shape[1] != 2:
         raise ValueError("the viscous elements act in heave and pitch: the system must have 2 DOFs")
-    terms = element_terms(elements, waves, speed, grid, method=method, zero_speed_fins=zero_speed_fins, rho=rho)
+    scale = float(linearization_scale)
+    if not (np.isfinite(scale) and scale > 0):
+        raise ValueError(f"linearization_scale must be a positive number (1 = the printed waves), got "
+                         f"{linearization_scale!r}")
+    f_ext = np.asarray(f_ext, complex)
     start = time.perf_counter()
-    X, c, hist = solve_terms(grid.omega, H, f_ext, terms, method=method, tol=tol, max_iter=max_iter,
-                             relaxation=relaxation)
+    if scale == 1.0:
+        terms = element_terms(elements, waves, speed, grid, method=method, zero_speed_fins=zero_speed_fins, rho=rho)
+        X, c, hist = solve_terms(grid.omega, H, f_ext, terms, method=method, tol=tol, max_iter=max_iter,
+                                 relaxation=relaxation)
+    else:
+        scaled = None if waves is None else forces.Waves(waves.amplitude * scale, waves.omega, waves.omega_e,
+                                                          waves.phase, waves.g)
+        terms = element_terms(elements, scaled, speed, grid, method=method, zero_speed_fins=zero_speed_fins, rho=rho)
+        _, c, hist = solve_terms(grid.omega, H, scale * f_ext, terms, method=method, tol=tol, max_iter=max_iter,
+                                 relaxation=relaxation)
+        # the printed waves through the frozen coefficients: w is linear in the wave amplitudes
+        w = terms.w if waves is None else orbital_velocity_spectrum(waves, elements, grid)[1]
+        printed = dataclasses.replace(terms, w=w)
+        G, F_w = printed.force_matrices(grid.omega, c)
+        X = np.linalg.solve(np.eye(H.shape[-1]) - H @ G,
+                            np.einsum("kij,kj->ki", H, f_ext + F_w)[..., None])[..., 0]
     seconds = time.perf_counter() - start
     XT = X.T
     x = spectral.to_time(XT, grid.n_time)
     v = spectral.to_time(1j * grid.omega * XT, grid.n_time)
-    return EqlinResult(grid.omega, X, grid.t, x, v, c, hist, method, float(tol), seconds)
+    return EqlinResult(grid.omega, X, grid.t, x, v, c, hist, method, float(tol), seconds,
+                       linearization_scale=scale)
 
 
-def solve_model(system, grid, f_ext, model: forces.ViscousForces, **options) -> EqlinResult:
+def solve_model(system, grid, f_ext, model: forces.ViscousForces, *, method="describing_function",
+                linearization_scale=1.0, **options) -> EqlinResult:
     """:func:`solve` with the elements, waves, speed, rho and controller of a ViscousForces model
-    (and its treatment of the fins at zero speed)."""
+    (and its treatment of the fins at zero speed); ``linearization_scale`` as in :func:`solve`."""
     from .timedomain import _fins_removed
 
     fins = "off" if model.speed == 0 and _fins_removed(model) else "drag"
-    return solve(system, grid, f_ext, model.elements, model.waves, model.speed,
-                 controller=model.controller, rho=model.rho, zero_speed_fins=fins, **options)
+    return solve(system, grid, f_ext, model.elements, model.waves, model.speed, method=method,
+                 controller=model.controller, rho=model.rho, zero_speed_fins=fins,
+                 linearization_scale=linearization_scale, **options)

@@ -70,6 +70,11 @@ class Scenario:
     wave_components : tuple of int
         The wave components kept (numbered 1.. as in Appendix A); empty keeps them all. A single
         component turns the sea into one tone (used to show where equivalent linearization holds).
+    el_linearization_scale : float
+        Factor on the wave amplitudes for which equivalent linearization sets its coefficients
+        (``linearization_scale`` of :func:`swathlib.eqlin.solve`); its response is then computed for
+        the printed waves. 1 (default) = the printed waves; ``1/sqrt(2)`` = the sea that the
+        spectrum describes (the hypothesis of :mod:`swathlib.discrepancy`).
     """
 
     name: str
@@ -84,12 +89,13 @@ class Scenario:
     nfd_method: str = nfd.DEFAULT_METHOD
     drag_scale: float = 1.0
     wave_components: tuple = ()
+    el_linearization_scale: float = 1.0
 
     def __post_init__(self):
         if float(self.speed_knots) not in report.SPEEDS_KNOTS:
             raise ValueError(f"speed_knots must be 0 or 10 (the speeds of Appendix A's tables and of the "
                              f"hydrodynamic database), got {self.speed_knots!r}")
-        for name in ("h13", "tau", "sample_time"):
+        for name in ("h13", "tau", "sample_time", "el_linearization_scale"):
             v = float(getattr(self, name))
             if not (math.isfinite(v) and v > 0):
                 raise ValueError(f"{name} must be a positive number, got {getattr(self, name)!r}")
@@ -262,7 +268,8 @@ def _time_domain(problem: Problem, tol: float, progress):
 def _eqlin(problem: Problem, method: str):
     if problem.scenario.controller:
         return None                  # the linear program cannot take the controller (report)
-    return eqlin.solve_model(problem.coefficients, problem.grid, problem.f_ext, problem.force, method=method)
+    return eqlin.solve_model(problem.coefficients, problem.grid, problem.f_ext, problem.force, method=method,
+                             linearization_scale=problem.scenario.el_linearization_scale)
 
 
 def heave_resonance(X_nfd: np.ndarray, wave: np.ndarray) -> int:
@@ -343,7 +350,7 @@ def run(scenario: Scenario | str, *, craft=None, hydro_ds=None, td_tol: float = 
         "td_periods": float(td.periods), "td_tol": td_tol,
         "controller": int(scn.controller), "gain_rad_per_m_s": float(scn.gain), "tau_s": float(scn.tau),
         "sample_time_s": float(scn.sample_time), "n_time": int(grid.n_time), "d_omega": float(grid.d_omega),
-        "drag_scale": float(scn.drag_scale),
+        "drag_scale": float(scn.drag_scale), "el_linearization_scale": float(scn.el_linearization_scale),
         "report_eqlin_discrepancy": report.EQLIN_DISCREPANCY.get(scn.name, float("nan")),
         **io.provenance(**dataclasses.asdict(scn), **problem.extra, td_tol=td_tol),
     }
