@@ -157,3 +157,20 @@ def test_ensemble_significant_in_the_titled_unit(ensembles):
         box = ax.lines[5]                       # the first box: 2 whiskers, 2 caps, the box, its median
         v = ensembles.significant_amplitude.sel(scenario=ensembles.scenario.values[0], simulation="nfd", dof=dof).values
         assert box.get_ydata()[0] == pytest.approx(np.median(v) * scale, rel=1e-12)
+
+
+def test_damping_comparison_draws_radiation_and_small_angle_lift(synthetic10):
+    """B33, B55 of the coefficients on the bins, and the small-angle lift damping written here:
+    B = sum 1/2 rho U0 A C_La [[1, -x], [-x, x^2]] (eqs 16, 22 at small alpha)."""
+    p, r = synthetic10
+    fig = plots.damping_comparison(p, r)
+    el, U = p.force.elements, p.force.speed
+    kl = el.lift_coefficient * 0.5 * 1031.9 * el.area * U                  # U0 = 10 kn: the fins lift too
+    b_lift = np.array([[kl.sum(), -(kl * el.x).sum()], [-(kl * el.x).sum(), (kl * el.x ** 2).sum()]])
+    om = p.coefficients.omega
+    keep = (om > 0) & (om <= 2.0)
+    for ax, i in zip(fig.axes, (0, 1)):
+        assert ax.get_ylabel().startswith(("B33", "B55"))
+        np.testing.assert_allclose(ax.lines[0].get_ydata(), np.abs(p.coefficients.damping[keep, i, i]), rtol=1e-12)
+        lift_line = next(ln for ln in ax.lines if ln.get_label().startswith("small-angle lift"))
+        assert lift_line.get_ydata()[0] == pytest.approx(b_lift[i, i], rel=1e-12)

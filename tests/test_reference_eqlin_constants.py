@@ -129,3 +129,58 @@ def test_equivalent_drag_damping_is_the_fundamental():
     expect = np.array([[c.sum(), -(c * x).sum()], [-(c * x).sum(), (c * x * x).sum()]])
     np.testing.assert_allclose(forces.equivalent_drag_damping(el, v), expect, rtol=1e-12)
 
+
+
+# --- the terms' kinematics and the self-consistency of the solution ---------------------------------------------
+
+@pytest.mark.parametrize("speed_knots", [0.0, 10.0])
+def test_wave_part_of_the_relative_velocity_is_zeta_z_dot(speed_knots):
+    """w at the wave bin: U_Z = a w e^{kz} e^{i (k x + gamma)} (numpy sign), so that Re U_Z e^{i w_e t}
+    = a w e^{kz} cos(w_e t + k x + gamma) = zeta_Z' of report-notes; and U_X = i U_Z (zeta_X' = -... sin)."""
+    speed = speed_knots * 1852 / 3600
+    el, waves, grid = _case(speed)
+    w = _wave_frequency(OMEGA_E, speed)
+    k_wave = w * w / G
+    expect = AMPLITUDE * w * np.exp(k_wave * np.array(Z)) * np.exp(1j * (k_wave * np.array(X) + PHASE))
+    terms = eqlin.element_terms(el, waves, speed, grid)
+    k = int(round(OMEGA_E / D_OMEGA))
+    np.testing.assert_allclose(terms.w[k], expect, rtol=1e-12)
+    assert np.all(terms.w[np.arange(grid.n_bins) != k] == 0)
+    ux, uz = eqlin.orbital_velocity_spectrum(waves, el, grid)
+    np.testing.assert_allclose(ux[k], 1j * expect, rtol=1e-12)
+    np.testing.assert_allclose(uz[k], expect, rtol=1e-12)
+
+
+def test_relative_velocity_of_the_terms():
+    """V_e = -Z0' + x_e theta' - U0 theta + zeta_Z' (eqs 19, 25 to first order), force up g = [1, -x_e]."""
+    speed = 10 * 1852 / 3600
+    el, waves, grid = _case(speed)
+    terms = eqlin.element_terms(el, waves, speed, grid)
+    rng = np.random.default_rng(1)
+    Xm = rng.normal(size=(grid.n_bins, 2)) + 1j * rng.normal(size=(grid.n_bins, 2))
+    om = grid.omega[:, None]
+    expect = (-1j * om * Xm[:, :1] + np.array(X)[None, :] * 1j * om * Xm[:, 1:] - speed * Xm[:, 1:] + terms.w)
+    np.testing.assert_allclose(terms.velocity(grid.omega, Xm), expect, rtol=1e-12)
+    np.testing.assert_allclose(terms.g, np.stack([np.ones(2), -np.array(X)], axis=1))
+
+
+def test_solution_is_self_consistent():
+    """The returned X satisfies X = H (F_EXT + G(c) X + F_w(c)) with c = c(V(X)) to 1e-8: the iteration has
+    converged to its own fixed point (a stopping test that stops early fails this)."""
+    speed = 10 * 1852 / 3600
+    el, waves, grid = _case(speed)
+    terms = eqlin.element_terms(el, waves, speed, grid)
+    om = grid.omega
+    H = np.zeros((grid.n_bins, 2, 2), complex)
+    H[:, 0, 0] = 1 / (2.0e5 - 4.0e5 * om ** 2 + 1j * om * 2.0e4)
+    H[:, 1, 1] = 1 / (8.0e7 - 3.0e8 * om ** 2 + 1j * om * 1.0e7)
+    f = np.zeros((grid.n_bins, 2), complex)
+    f[17] = [2.0e5, 3.0e6j]
+    X, c, hist = eqlin.solve_terms(om, H, f, terms)
+    c_of_X = terms.coefficients(terms.velocity(om, X), "describing_function")
+    np.testing.assert_allclose(c, c_of_X, rtol=1e-8)
+    G_, F_w = terms.force_matrices(om, c_of_X)
+    rhs = np.einsum("kij,kj->ki", H, f + np.einsum("kij,kj->ki", G_, X) + F_w)
+    np.testing.assert_allclose(X, rhs, rtol=0, atol=1e-8 * np.abs(X).max())
+    assert hist[-1] < 1e-10 and len(hist) > 2
+    assert np.abs(X[17]).max() > 0
