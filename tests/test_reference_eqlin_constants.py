@@ -184,3 +184,77 @@ def test_solution_is_self_consistent():
     np.testing.assert_allclose(X, rhs, rtol=0, atol=1e-8 * np.abs(X).max())
     assert hist[-1] < 1e-10 and len(hist) > 2
     assert np.abs(X[17]).max() > 0
+
+
+def _system(grid):
+    om = grid.omega
+    H = np.zeros((grid.n_bins, 2, 2), complex)
+    H[:, 0, 0] = 1 / (2.0e5 - 4.0e5 * om ** 2 + 1j * om * 2.0e4)
+    H[:, 1, 1] = 1 / (8.0e7 - 3.0e8 * om ** 2 + 1j * om * 1.0e7)
+    f = np.zeros((grid.n_bins, 2), complex)
+    f[17] = [2.0e5, 3.0e6j]
+    return H, f
+
+
+def test_solve_result_motion_velocity_and_dataset():
+    """EqlinResult: x(t) and v(t) are the synthesis of X and i w X (written here), the coefficients those of
+    the solution, the dataset carries units and the solve's attributes."""
+    speed = 10 * 1852 / 3600
+    el, waves, grid = _case(speed)
+    H, f = _system(grid)
+    r = eqlin.solve(H, grid, f, el, waves, speed)
+    E = np.exp(1j * np.outer(grid.omega, grid.t))
+    np.testing.assert_allclose(r.x, np.real(r.X.T @ E), atol=1e-12 * np.abs(r.X).max())
+    np.testing.assert_allclose(r.v, np.real((1j * grid.omega[:, None] * r.X).T @ E), atol=1e-12 * np.abs(r.X).max())
+    terms = eqlin.element_terms(el, waves, speed, grid)
+    np.testing.assert_allclose(r.coefficients, terms.coefficients(terms.velocity(grid.omega, r.X), "describing_function"),
+                               rtol=1e-8)
+    assert r.tol == 1e-10 and r.seconds >= 0 and r.iterations == len(r.residuals) > 2
+    ds = r.to_dataset(["heave", "pitch"], ["m", "rad"])
+    assert ds.residual.attrs["units"] == "1" and ds.iteration.attrs["units"] == "1"
+    assert "long_name" in ds.residual.attrs and "long_name" in ds.iteration.attrs
+    assert list(ds.iteration.values) == list(range(1, r.iterations + 1))
+    for key, value in (("method", "equivalent_linearization"), ("linearization", "describing_function"),
+                       ("tol", 1e-10), ("iterations", r.iterations), ("converged", 1), ("n_time", grid.n_time)):
+        assert ds.attrs[key] == value, key
+    assert "solve_seconds" in ds.attrs
+
+
+def test_zero_speed_fins_off_is_passed_on():
+    """At 0 kn, 'off' removes the fins' drag terms (g = 0) and solve_model follows the model's choice."""
+    el, waves, grid = _case(0.0)
+    H, f = _system(grid)
+    on = eqlin.solve(H, grid, f, el, waves, 0.0)
+    off = eqlin.solve(H, grid, f, el, waves, 0.0, zero_speed_fins="off")
+    assert not np.allclose(on.X, off.X, rtol=1e-6)
+    terms = eqlin.element_terms(el, waves, 0.0, grid, zero_speed_fins="off")
+    assert np.all(terms.g[1] == 0) and np.any(terms.g[0] != 0)
+    model = forces.ViscousForces(el, waves, 0.0, grid.t, zero_speed_fins="off")
+    np.testing.assert_allclose(eqlin.solve_model(H, grid, f, model).X, off.X, rtol=1e-12)
+    model = forces.ViscousForces(el, waves, 0.0, grid.t)
+    np.testing.assert_allclose(eqlin.solve_model(H, grid, f, model).X, on.X, rtol=1e-12)
+    model = forces.ViscousForces(el, waves, 0.0, grid.t, rho=1025.0)
+    assert not np.allclose(eqlin.solve_model(H, grid, f, model).X, on.X, rtol=1e-6)
+
+
+def test_slow_forward_speed_is_forward_speed():
+    """0 < U0 < 1 m/s is forward speed: the lift is 1/2 rho A C_La U0, not the zero-speed rule."""
+    speed = 0.5
+    el, waves, grid = _case(speed)
+    terms = eqlin.element_terms(el, waves, speed, grid)
+    np.testing.assert_allclose(np.broadcast_to(terms.linear, (grid.n_bins, 2))[3],
+                               0.5 * RHO * np.array(AREA) * np.array(LIFT) * speed, rtol=1e-13)
+
+
+def test_still_water_terms():
+    el, _, grid = _case(0.0)
+    terms = eqlin.element_terms(el, None, 0.0, grid)
+    assert terms.w.shape == (grid.n_bins, 2) and np.all(terms.w == 0)
+    assert np.all(np.broadcast_to(terms.linear, (grid.n_bins, 2)) == 0)
+
+
+@pytest.mark.parametrize("shape", [(65, 2, 3), (64, 2, 2), (65, 2)])
+def test_bad_receptance_is_one_line_error(shape):
+    el, waves, grid = _case(0.0)
+    with pytest.raises(ValueError, match="^give Coefficients on the grid's bins or a receptance H"):
+        eqlin.solve(np.ones(shape, complex), grid, np.zeros((grid.n_bins, 2)), el, waves, 0.0)
