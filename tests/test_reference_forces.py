@@ -182,3 +182,44 @@ def test_wave_orbital_velocity_in_the_model():
     zz = np.sum((A_W * w * np.exp(-5.0 * k))[:, None] * np.cos(arg), axis=0)
     np.testing.assert_allclose(f[0], 0.5 * RHO * zz * np.abs(zz), rtol=1e-10, atol=1e-9)
     np.testing.assert_allclose(f[1], -7.0 * f[0], rtol=1e-12, atol=1e-9)
+
+
+# --- the report's constants as the laws' defaults, and the inputs' checks ---------------------------------------
+
+def test_laws_default_to_the_report_constants():
+    """hull_section_forces: a0 = 0.07, C_DBM = 0.5; fin_forces: C_DFR = 1.2; rho = 1031.9; no wave by default."""
+    rng = np.random.default_rng(11)
+    v1, v2 = rng.normal(-5, 1, 20), rng.normal(0, 1, 20)
+    vsq, a = v1 ** 2 + v2 ** 2, np.arctan2(v2, -v1)
+    lift, drag = forces.hull_section_forces(v1, v2, 7.0)
+    np.testing.assert_allclose(lift, 0.5 * RHO * vsq * 7.0 * 0.07 * np.sin(a) * np.abs(np.cos(a)), rtol=1e-12)
+    np.testing.assert_allclose(drag, 0.5 * RHO * vsq * 7.0 * 0.5 * np.sin(a) * np.abs(np.sin(a)), rtol=1e-12)
+    lift, drag = forces.fin_forces(v1, v2, 8.05, 4.38)
+    np.testing.assert_allclose(lift, 0.5 * RHO * vsq * 8.05 * 4.38 * np.sin(a), rtol=1e-12)
+    np.testing.assert_allclose(drag, 0.5 * RHO * vsq * 8.05 * 1.2 * np.sin(a) * np.abs(np.sin(a)), rtol=1e-12)
+    va, vn = forces.relative_velocity(5.0, 3.0, 0.4, 0.1, 0.02)
+    assert va == pytest.approx(-3.0 * np.cos(0.1) + 0.4 * np.sin(0.1), rel=1e-14)
+    assert vn == pytest.approx(-3.0 * np.sin(0.1) - 0.4 * np.cos(0.1) + 5.0 * 0.02, rel=1e-14)
+    el = forces.Elements.from_arrays(["hull"], [0.0], 0.0, -5.0, 1.0, 0.0, 1.0)
+    model = forces.ViscousForces(el, None, 0.0, np.zeros(1))
+    assert model.rho == RHO
+    f = model(0.0, np.zeros(2), np.array([1.0, 0.0]))                  # heave up at 1 m/s in still water
+    assert f[0] == pytest.approx(-0.5 * RHO * 1.0, rel=1e-12)         # drag 1/2 rho A C_D V|V| downwards
+
+
+def test_waves_checks_and_gravity():
+    with pytest.raises(ValueError, match="omega > 0"):
+        forces.Waves([0.5], [0.0], [0.5], [0.0])                        # omega = 0 with a valid omega_e
+    with pytest.raises(ValueError, match="amplitude must be >= 0"):
+        forces.Waves([-0.5], [0.5], [0.5], [0.0])
+    with pytest.raises(ValueError, match="^amplitude must be 1-D"):
+        forces.Waves([[0.5]], [0.5], [0.5], [0.0])
+    w = forces.Waves.head_seas([0.5], [0.7], 5.0, [0.0], g=9.0)
+    assert w.g == 9.0 and w.k[0] == pytest.approx(w.omega[0] ** 2 / 9.0)
+
+
+@pytest.mark.xfail(strict=True, reason="Waves.head_seas takes omega from seaway.wave_frequency, which uses the "
+                                       "standard g whatever g is given: k and omega then disagree (issue 14 note)")
+def test_head_seas_encounter_relation_uses_its_own_g():
+    w = forces.Waves.head_seas([0.5], [0.7], 5.0, [0.0], g=9.0)
+    assert w.omega[0] + w.omega[0] ** 2 * 5.0 / 9.0 == pytest.approx(0.7, rel=1e-12)
