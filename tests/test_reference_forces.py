@@ -223,3 +223,118 @@ def test_waves_checks_and_gravity():
 def test_head_seas_encounter_relation_uses_its_own_g():
     w = forces.Waves.head_seas([0.5], [0.7], 5.0, [0.0], g=9.0)
     assert w.omega[0] + w.omega[0] ** 2 * 5.0 / 9.0 == pytest.approx(0.7, rel=1e-12)
+
+
+# --- linear approximations written here ------------------------------------------------------------------------
+
+def _elements():
+    return forces.Elements.from_arrays(KIND, X, Y, Z, AREA, CL, CD, fin_index=FIN_ROW)
+
+
+@pytest.mark.parametrize("speed_knots", [0.0, 10.0])
+def test_small_angle_damping_and_stiffness(speed_knots):
+    """B = sum 1/2 rho U0 A C_La [[1, -x], [-x, x^2]], K = U0^2 sum 1/2 rho A C_La [[0, 1], [0, -x]] (fin lift
+    off at 0 kn); G = -K - i w B; with a density other than the default where it is given."""
+    U = speed_knots * KNOT
+    c = 0.5 * 1025.0 * AREA * np.where((np.array(KIND) == "fin") & (U == 0), 0.0, CL)
+    B = U * np.array([[c.sum(), -(c * X).sum()], [-(c * X).sum(), (c * X * X).sum()]])
+    K = U * U * np.array([[0.0, c.sum()], [0.0, -(c * X).sum()]])
+    el = _elements()
+    np.testing.assert_allclose(forces.small_angle_damping(el, U, rho=1025.0), B, rtol=1e-13, atol=1e-9)
+    np.testing.assert_allclose(forces.small_angle_stiffness(el, U, rho=1025.0), K, rtol=1e-13, atol=1e-9)
+    om = np.array([0.0, 0.3, 0.9])
+    np.testing.assert_allclose(forces.small_angle_force_matrix(el, U, om, rho=1025.0),
+                               -K[None] - 1j * om[:, None, None] * B[None], rtol=1e-13, atol=1e-9)
+
+
+def test_small_angle_damping_is_the_lift_at_small_angle():
+    """The model's force for a small heave velocity in still water at 10 kn: -B [Z0', theta'] to first order."""
+    U, t = 10 * KNOT, np.zeros(1)
+    el = forces.Elements.from_arrays(KIND, X, Y, Z, AREA, CL, np.zeros(6), fin_index=FIN_ROW)
+    model = forces.ViscousForces(el, None, U, t)
+    v = np.array([[1e-4], [2e-6]])
+    f = model(t, np.zeros((2, 1)), v)[:, 0]
+    np.testing.assert_allclose(f, -forces.small_angle_damping(el, U) @ v[:, 0], rtol=1e-5)
+    th = np.array([[0.0], [1e-5]])
+    f = model(t, th, np.zeros((2, 1)))[:, 0]
+    np.testing.assert_allclose(f, -forces.small_angle_stiffness(el, U) @ th[:, 0], rtol=1e-5)
+
+
+def test_equivalent_drag_damping_takes_zero_amplitude():
+    np.testing.assert_array_equal(forces.equivalent_drag_damping(_elements(), 0.0), np.zeros((2, 2)))
+    with pytest.raises(ValueError, match="velocity_amplitude must be >= 0"):
+        forces.equivalent_drag_damping(_elements(), -1.0)
+
+
+@pytest.mark.parametrize("speed_knots, theta", [(10.0, 0.3), (0.0, 0.25)])
+def test_mean_jacobian_at_large_pitch_and_batched(speed_knots, theta):
+    """ViscousForces.mean_jacobian against central differences of the force written here, at a pitch of
+    0.25-0.3 rad (where cos theta is not 1) and for a batch of two motions (each row its own)."""
+    U = speed_knots * KNOT
+    t = np.linspace(0, 120, 64, endpoint=False)
+    gamma = np.array([0.3, 1.4, 4.0])
+    model = _library(U, gamma, t)
+    rng = np.random.default_rng(7)
+    x = np.stack([np.array([0.4 * np.sin(0.05 * t), theta + 0.05 * np.sin(0.07 * t)]),
+                  np.array([0.2 * np.cos(0.05 * t), -theta + 0.03 * np.cos(0.09 * t)])])
+    v = rng.normal(0, 0.3, (2, 2, t.size)) * np.array([[1.0], [0.05]])
+    jx, jv = model.mean_jacobian(t, x, v)
+    assert jx.shape == jv.shape == (2, 2, 2)
+    h = 1e-6
+    for b in range(2):
+        for j in range(2):
+            for which, jac in ((0, jx), (1, jv)):
+                dp = [x[b].copy(), v[b].copy()]
+                dm = [x[b].copy(), v[b].copy()]
+                dp[which][j] += h
+                dm[which][j] -= h
+                fp = reference(t, (dp[0][0], dp[0][1], dp[1][0], dp[1][1]), U, gamma)[2]
+                fm = reference(t, (dm[0][0], dm[0][1], dm[1][0], dm[1][1]), U, gamma)[2]
+                fd = np.mean((fp - fm) / (2 * h), axis=-1)
+                np.testing.assert_allclose(jac[b, :, j], fd, rtol=2e-4, atol=2e-4 * np.abs(fd).max())
+
+
+def test_mean_jacobian_is_none_with_deflected_fins():
+    t = np.zeros(4)
+    model = _library(10 * KNOT, np.zeros(3), t, delta=np.zeros((4, 4)))
+    assert model.mean_jacobian(t, np.zeros((2, 4)), np.zeros((2, 4))) is None
+    assert model.fin_order is None and model.fin_angle is None
+
+
+# --- the elements' checks ---------------------------------------------------------------------------------------
+
+def test_elements_from_plain_lists_are_read_only_copies():
+    x = np.array([1.0, 2.0])
+    el = forces.Elements(["hull", "fin"], x, [0.0, 0.0], [-1.0, -1.0], [1.0, 1.0], [0.1, 1.0], [0.5, 1.2], [-1, 2])
+    assert list(el.is_fin) == [False, True]
+    assert isinstance(el.kind, np.ndarray) and isinstance(el.fin_index, np.ndarray)
+    x[0] = 99.0                                                    # the caller's array stays the caller's
+    assert el.x[0] == 1.0 and x.flags.writeable
+    with pytest.raises(ValueError):
+        el.x[0] = 5.0
+
+
+@pytest.mark.parametrize("change, says", [
+    (dict(kind=[]), "kind must be a non-empty 1-D array"),
+    (dict(kind=[["hull", "fin"]]), "kind must be a non-empty 1-D array"),
+    (dict(z=[0.0, -1.0]), "z must be negative"),
+    (dict(fin_index=[-1, 4]), "fin_index of a fin must be 0..3"),
+    (dict(fin_index=[-1, -1]), "fin_index of a fin must be 0..3"),
+    (dict(fin_index=[-1.0, 1.0]), "fin_index must be 2 integers"),
+    (dict(fin_index=[-1, 1, 2]), "fin_index must be 2 integers"),
+])
+def test_bad_elements_are_one_line_errors(change, says):
+    fields = dict(kind=["hull", "fin"], x=[1.0, 2.0], y=[0.0, 0.0], z=[-1.0, -1.0], area=[1.0, 1.0],
+                  lift_coefficient=[0.1, 1.0], drag_coefficient=[0.5, 1.2], fin_index=[-1, 2])
+    fields.update(change)
+    with pytest.raises(ValueError, match=f"^{says}"):
+        forces.Elements(**fields)
+
+
+def test_one_column_deflection_broadcasts():
+    t = np.linspace(0, 10, 5)
+    state = (np.zeros(5), np.zeros(5), np.full(5, 0.3), np.zeros(5))
+    delta = np.array([[0.1], [0.2], [-0.1], [0.05]])
+    model = _library(10 * KNOT, np.zeros(3), t, delta=delta)
+    expect = reference(t, state, 10 * KNOT, np.zeros(3), np.broadcast_to(delta, (4, 5)))[2]
+    np.testing.assert_allclose(model(t, np.zeros((2, 5)), np.array(state[2:])), expect, rtol=1e-10)
