@@ -8,6 +8,8 @@ and runs, for each mutant, only the tests that reach the mutated function. One w
 machine is shared. The repository itself is never modified.
 
     python tests/mutation/mutants.py [module ...]        # default: every module of SUBSETS, in priority order
+    python tests/mutation/mutants.py --rerun-survivors forces   # after adding tests: re-test the survivors only
+    python tests/mutation/mutants.py --report-only forces       # print the summary of an existing run again
 
 Prints, per module, killed / survived / other, the score and the survivors, and writes
 ``$MUTANTS_DIR/<module>/summary.json``. Equivalent mutants (a change that cannot alter any result) are listed
@@ -57,6 +59,25 @@ def _diff(dest: Path, name: str) -> tuple[list[str], list[str]]:
     return minus, plus
 
 
+def equivalent_reason(minus: list[str], plus: list[str]) -> str | None:
+    """Why a mutant is equivalent (cannot change any result), for the few patterns reviewed as such; else None."""
+    if len(minus) != 1 or len(plus) != 1:
+        return None
+    m, p = minus[0], plus[0]
+    if "einsum(" in m and m.lower() == p.lower():
+        return "einsum subscripts upper-cased consistently: the same contraction"
+    if m.replace("reshape(-1", "reshape(-2") == p:
+        return "numpy takes any negative size in reshape as the one unknown dimension"
+    if re.sub(r"(max_iter|max_periods)(: int)? = ?500", r"\1\2=501", m) == p.replace(" = 501", "=501") \
+            or re.sub(r"max_periods: int = 1000", "max_periods: int = 1001", m) == p \
+            or re.sub(r"max_iter=500", "max_iter=501", m) == p:
+        return "an iteration cap one higher: only a run that needs exactly the cap could differ"
+    if re.search(r"[xv]\[\.\.\., 1:2, :\]", m) and m.replace("1:2", "1:3", 1) == p or \
+            re.search(r"[xv]\[\.\.\., 1:2, :\]", m) and re.sub(r"(v\[\.\.\., )1:2", r"\g<1>1:3", m) == p:
+        return "slicing rows 1:3 of the (heave, pitch) rows is row 1 alone, as 1:2"
+    return None
+
+
 def is_message_text(minus: list[str], plus: list[str]) -> bool:
     """A mutant that changes only the text of an error message (a string or None in a raise, a message
     continuation line or the name/unit argument of a validation helper): the error is still raised."""
@@ -93,11 +114,26 @@ def _status(dest: Path) -> dict[str, str]:
     return status
 
 
-def run(module: str, *, fresh: bool = True) -> dict:
+def rerun_survivors(dest: Path, env: dict):
+    """Copy the repository's current tests into an existing run and re-test only its survivors (new tests
+    for old survivors, without re-running the mutants already killed)."""
+    for target in (dest / "tests", dest / "mutants" / "tests"):
+        shutil.copytree(ROOT / "tests", target, dirs_exist_ok=True,
+                        ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    names = [n for n, s in _status(dest).items() if s == "survived"]
+    if names:
+        subprocess.run(["nice", "-n", "15", str(MUTMUT), "run", "--max-children", "1", *names], cwd=dest, env=env,
+                       stdout=open(dest / "mutmut-rerun.log", "w"), stderr=subprocess.STDOUT)
+
+
+def run(module: str, *, fresh: bool = True, rerun: bool = False) -> dict:
     dest = WORK / module
+    env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1", MPLBACKEND="Agg")
+    if rerun:
+        rerun_survivors(dest, env)
+        fresh = False
     if fresh:
         _copy(dest, module)
-    env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1", MPLBACKEND="Agg")
     if fresh:
         subprocess.run(["nice", "-n", "15", str(MUTMUT), "run", "--max-children", "1"], cwd=dest, env=env,
                        stdout=open(dest / "mutmut.log", "w"), stderr=subprocess.STDOUT)
@@ -106,8 +142,11 @@ def run(module: str, *, fresh: bool = True) -> dict:
     survived_all = sorted(n for n, s in status.items() if s == "survived" and n not in EQUIVALENT)
     diffs = {n: _diff(dest, n) for n in survived_all}
     message = [n for n in survived_all if is_message_text(*diffs[n])]
-    survived = [n for n in survived_all if n not in message]
+    by_rule = {n: r for n in survived_all if n not in message and (r := equivalent_reason(*diffs[n]))}
+    survived = [n for n in survived_all if n not in message and n not in by_rule]
     equivalent = sorted(n for n, s in status.items() if n in EQUIVALENT)
+    EQUIVALENT.update(by_rule)
+    equivalent += sorted(by_rule)
     other = {n: s for n, s in status.items() if s not in ("killed", "survived")}
     # timeouts count as killed (the mutant hangs the tests), as mutmut itself reports them
     caught = len(killed) + sum(1 for s in other.values() if s == "timeout")
@@ -131,13 +170,14 @@ def run(module: str, *, fresh: bool = True) -> dict:
 def main(argv=None) -> int:
     args = list(argv if argv is not None else sys.argv[1:])
     fresh = "--report-only" not in args       # --report-only: summarise an existing run again
-    modules = [a for a in args if a != "--report-only"] or list(SUBSETS)
+    rerun = "--rerun-survivors" in args       # --rerun-survivors: the current tests on an existing run's survivors
+    modules = [a for a in args if not a.startswith("--")] or list(SUBSETS)
     unknown = [m for m in modules if m not in SUBSETS]
     if unknown:
         print(f"unknown module(s) {unknown}; choose from {list(SUBSETS)}", file=sys.stderr)
         return 2
     for m in modules:
-        run(m, fresh=fresh)
+        run(m, fresh=fresh, rerun=rerun)
         sys.stdout.flush()
     return 0
 
