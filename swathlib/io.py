@@ -50,6 +50,8 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "nfd_method_residual": ("last residual of each NFD method", "1"),
     "fin_order_time_domain": ("fin order in the time-domain simulation", "rad"),
     "fin_angle_time_domain": ("fin angle in the time-domain simulation", "rad"),
+    "hull_top_clearance": ("wave elevation minus height of the lower-hull top (NFD motion; < 0 = out of the water)", "m"),
+    "station": ("station along the lower hull", ""),
     # ensembles (swathlib.study)
     "discrepancy": ("|A_EL - A_NFD| / A_NFD of heave at the realisation's heave resonance", "1"),
     "heave_resonance_omega": ("wave-input bin of largest NFD heave amplitude", "rad/s"),

@@ -35,7 +35,7 @@ from .controller import FinController
 
 __all__ = ["Scenario", "SCENARIOS", "Problem", "build", "solve_nfd", "method_survey", "run", "RESULTS_DIR",
            "heave_resonance", "eqlin_discrepancy", "resonance_comparison", "load_results", "summary",
-           "eqlin_experiment", "seed_spread", "sensitivity"]
+           "eqlin_experiment", "seed_spread", "sensitivity", "emergence", "EMERGENCE_STATIONS"]
 
 RESULTS_DIR = report.DATA_DIR / "results"
 DOFS = ("heave", "pitch")
@@ -295,6 +295,83 @@ def resonance_comparison(problem: Problem) -> dict:
             "discrepancy": eqlin_discrepancy(X, None if el is None else el.X, k)}
 
 
+#: Stations of the emergence check on each lower hull (both hulls move alike in head seas): the
+#: forward and aft ends of the parallel middle body, where the hull top is highest (full radius)
+#: and the motion largest, and the hull's mid-length.
+EMERGENCE_STATIONS = ("bow", "midship", "stern")
+
+
+def emergence(problem: Problem, motion, craft=None, *, n_x: int = 201) -> xr.Dataset:
+    """Where the report's force model stops holding: the lower hulls' tops out of the water.
+
+    The viscous forces (eqs 16-27) and the linear hydrodynamics assume submerged lower hulls with
+    a strut through the waterline. For the motion over one period (heave up, pitch bow-down:
+    a point at x moves up by ``Z0 - x theta``, report-notes) this compares the top of the lower
+    hull, ``z_top(x, t) = -d + r(x) + Z0(t) - x theta(t)``, with the incident wave elevation at
+    the same x in the moving frame (:func:`swathlib.seaway.elevation`, the sea that drives the
+    scenario; the radiated and diffracted waves are left out, as in the report's force model).
+
+    Parameters
+    ----------
+    problem : Problem
+        The scenario (its waves, grid and speed).
+    motion : (2, n_time) array
+        Heave (m) and pitch (rad) on ``problem.grid.t`` (e.g. the NFD result's ``x``).
+    craft : Craft, optional
+        The craft description (its hull geometry and ``hull.x_mid``); default :func:`swathlib.craft.load`.
+    n_x : int
+        Points along each hull for the "anywhere" checks (strut, keel, whole hull).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``hull_top_clearance(station, time)``: wave elevation minus hull-top height at the
+        stations of :data:`EMERGENCE_STATIONS` (m; negative = the hull top out of the water), with
+        coordinate ``station_x`` (m); attributes ``hull_emergence_fraction_{bow,midship,stern}``
+        (the fraction of the period with the hull top out of the water there),
+        ``hull_emergence_fraction_any`` (anywhere along the hull, nose and tail included),
+        ``strut_emergence_fraction`` (somewhere along the strut's length the water falls below
+        its foot, so the strut no longer pierces the surface there), ``keel_emergence_fraction``
+        (somewhere the keel, ``-d - r(x)``, is above the water: a section entirely out) and
+        ``hull_top_min_clearance_m`` (the least clearance over the period and the whole hull).
+    """
+    craft = craft or craft_mod.load()
+    g = craft_mod.geometry(craft)
+    x_mid = float(craft["hull.x_mid"])
+    motion = np.asarray(motion, dtype=float)
+    t = problem.grid.t
+    if motion.shape != (2, t.size):
+        raise ValueError(f"motion must be (2, {t.size}) heave and pitch on the scenario's time grid, got {motion.shape}")
+    half = g.length / 2
+    x_local = np.r_[half - g.nose_length, 0.0, -half + g.tail_length, np.linspace(-half, half, int(n_x))]
+    x = x_mid + x_local
+    r = hull.radius(g, x_local)
+    lift = motion[0][None, :] - x[:, None] * motion[1][None, :]          # upward displacement of each point
+    omega_e = problem.table.omega_e.values
+    zeta = np.stack([seaway.elevation(t, problem.amplitude, omega_e, problem.phase, x=float(xi),
+                                      speed_knots=problem.scenario.speed_knots) for xi in x])
+    top = zeta - (-g.axis_depth + r[:, None] + lift)                       # > 0: hull top submerged
+    keel = zeta - (-g.axis_depth - r[:, None] + lift)
+    along = slice(3, None)
+    a, f = g.strut_offset - g.strut_length / 2, g.strut_offset + g.strut_length / 2
+    on_strut = (x_local[along] > a) & (x_local[along] < f)
+    on_hull = r[along] > 0
+    frac = lambda mask: float(np.mean(mask))
+    attrs = {f"hull_emergence_fraction_{name}": frac(top[i] < 0) for i, name in enumerate(EMERGENCE_STATIONS)}
+    attrs.update({
+        "hull_emergence_fraction_any": frac(np.any(top[along][on_hull] < 0, axis=0)),
+        "strut_emergence_fraction": frac(np.any(top[along][on_strut] < 0, axis=0)),
+        "keel_emergence_fraction": frac(np.any(keel[along][on_hull] < 0, axis=0)),
+        "hull_top_min_clearance_m": float(top[along][on_hull].min()),
+        "emergence_stations": "bow and stern: ends of the parallel middle body; midship: hull mid-length",
+    })
+    ds = xr.Dataset({"hull_top_clearance": (("station", "time"), top[:3])},
+                    coords={"station": list(EMERGENCE_STATIONS), "time": t,
+                            "station_x": ("station", x[:3], {"units": "m", "long_name": "x of the station"})},
+                    attrs=attrs)
+    return io.annotate(ds)
+
+
 def run(scenario: Scenario | str, *, craft=None, hydro_ds=None, td_tol: float = 1e-4, progress=None) -> xr.Dataset:
     """Solve a scenario with NFD (and a survey of every NFD method), the time domain and
     equivalent linearization, as one dataset in the contract's layout (``data/results/scenarioN.nc``)."""
@@ -332,6 +409,8 @@ def run(scenario: Scenario | str, *, craft=None, hydro_ds=None, td_tol: float = 
         ds["fin_angle"] = ("time", angle)
         ds["fin_order_time_domain"] = ("time", td.fin_order)
         ds["fin_angle_time_domain"] = ("time", td.fin_angle)
+    emerged = emergence(problem, res.x, craft)
+    ds["hull_top_clearance"] = emerged.hull_top_clearance
     ds = io.annotate(ds)
     agree = _agreement(problem, res, td)
     eq = eqlin_discrepancy(res.X, None if el is None else el.X, k_res)
@@ -352,6 +431,7 @@ def run(scenario: Scenario | str, *, craft=None, hydro_ds=None, td_tol: float = 
         "sample_time_s": float(scn.sample_time), "n_time": int(grid.n_time), "d_omega": float(grid.d_omega),
         "drag_scale": float(scn.drag_scale), "el_linearization_scale": float(scn.el_linearization_scale),
         "report_eqlin_discrepancy": report.EQLIN_DISCREPANCY.get(scn.name, float("nan")),
+        **emerged.attrs,
         **io.provenance(**dataclasses.asdict(scn), **problem.extra, td_tol=td_tol),
     }
     return ds
