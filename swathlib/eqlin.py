@@ -115,23 +115,27 @@ class QuadraticTerms:
     quadratic: np.ndarray
 
     def velocity(self, omega, X):
-        """V_e on the bins for the motion X (n, d): (n, m) complex."""
+        """V_e on the bins for the motion X (..., n, d): (..., n, m) complex (leading axes: a batch of seas)."""
         return (1j * omega[:, None] * X) @ self.a.T + X @ self.b.T + self.w
 
     def coefficients(self, V, method):
-        """c_e per bin (n, m) from the relative velocities V (n, m)."""
+        """c_e per bin (..., n, m) from the relative velocities V (..., n, m)."""
         if method == "describing_function":
             amp = _DF * np.abs(V)
         else:
-            sigma = np.sqrt(0.5 * np.sum(np.abs(V[1:]) ** 2, axis=0))   # bin 0 carries no variance
+            sigma = np.sqrt(0.5 * np.sum(np.abs(V[..., 1:, :]) ** 2, axis=-2, keepdims=True))  # bin 0: no variance
             amp = np.broadcast_to(_GAUSS * sigma, V.shape)
         return self.linear + self.quadratic * amp
 
     def force_matrices(self, omega, c):
-        """G (n, d, d) with ``F = G X + F_w`` and F_w (n, d), for the coefficients c (n, m)."""
-        per_x = 1j * omega[:, None, None] * self.a[None] + self.b[None]      # dV/dX, (n, m, d)
-        G = np.einsum("km,mi,kmj->kij", c, self.g, per_x)
-        F_w = np.einsum("km,mi,km->ki", c, self.g, self.w)
+        """G (..., n, d, d) with ``F = G X + F_w`` and F_w (..., n, d), for the coefficients c (..., n, m)."""
+        # G_ij = sum_e c_e g_ei (i omega a_ej + b_ej): two real (n, m) @ (m, d*d) products
+        d = self.g.shape[1]
+        ga = (self.g[:, :, None] * self.a[:, None, :]).reshape(-1, d * d)
+        gb = (self.g[:, :, None] * self.b[:, None, :]).reshape(-1, d * d)
+        shape = (*c.shape[:-1], d, d)
+        G = 1j * omega[:, None, None] * (c @ ga).reshape(shape) + (c @ gb).reshape(shape)
+        F_w = (c * self.w) @ self.g
         return G, F_w
 
 
@@ -146,8 +150,10 @@ def solve_terms(omega, H, f_ext, terms: QuadraticTerms, *, method="describing_fu
 
     Parameters
     ----------
-    omega : (n,) bins, rad/s.  H : (n, d, d) receptance (numpy sign).  f_ext : (n, d) complex.
+    omega : (n,) bins, rad/s.  H : (n, d, d) receptance (numpy sign).  f_ext : (..., n, d) complex.
     terms : QuadraticTerms
+        Its ``w`` (and ``linear``) may carry the same leading batch axes as ``f_ext``: a batch of
+        seas solved at once (the stop test then holds for every member).
     method : 'describing_function' or 'stochastic' (see the module note).
     tol : float
         Stop when the change of X between iterations, per DOF ``||dX_j|| / ||X_j||`` (2-norm over
@@ -157,19 +163,19 @@ def solve_terms(omega, H, f_ext, terms: QuadraticTerms, *, method="describing_fu
 
     Returns
     -------
-    X (n, d), c (n, m), history (the change at each iteration).
+    X (..., n, d), c (..., n, m), history (the change at each iteration).
     """
     _check_method(method)
     omega, H = np.asarray(omega, float), np.asarray(H, complex)
     f_ext = np.asarray(f_ext, complex)
     eye = np.eye(H.shape[-1])
-    X = np.einsum("kij,kj->ki", H, f_ext)
+    X = (H @ f_ext[..., None])[..., 0]
     c = terms.coefficients(terms.velocity(omega, X), method)
     history = []
     for _ in range(int(max_iter)):
         G, F_w = terms.force_matrices(omega, c)
-        X_new = np.linalg.solve(eye - H @ G, np.einsum("kij,kj->ki", H, f_ext + F_w)[..., None])[..., 0]
-        change = np.linalg.norm(X_new - X, axis=0) / np.maximum(np.linalg.norm(X_new, axis=0), 1e-300)
+        X_new = np.linalg.solve(eye - H @ G, (H @ (f_ext + F_w)[..., None]))[..., 0]
+        change = np.linalg.norm(X_new - X, axis=-2) / np.maximum(np.linalg.norm(X_new, axis=-2), 1e-300)
         history.append(float(change.max()))
         X = X_new
         if history[-1] < tol:
@@ -190,16 +196,16 @@ def orbital_velocity_spectrum(waves: forces.Waves, elements: forces.Elements, gr
     :mod:`swathlib.forces`) ``zeta_Z' = a omega e^{kz} cos(omega_e t + k x + gamma)`` and
     ``zeta_X' = -a omega e^{kz} sin(...)``: in numpy's convention the complex amplitudes at the bin
     of omega_e are ``U_Z = a omega e^{kz} e^{i (k x + gamma)}`` and ``U_X = i U_Z``. Components on
-    one bin add up.
+    one bin add up. Phases (..., n_waves) give (..., n_bins, n_el): a batch of seas.
     """
     phase = np.asarray(waves.phase, dtype=float)
-    if phase.ndim != 1:
-        raise ValueError("one sea realisation is needed: waves.phase must be 1-D")
+    batch = phase.shape[:-1]
     k = grid.bin_index(waves.omega_e)
     amp = (waves.amplitude * waves.omega)[:, None] * np.exp(waves.k[:, None] * elements.z[None, :])
-    amp = amp * np.exp(1j * (waves.k[:, None] * elements.x[None, :] + phase[:, None]))
-    uz = np.zeros((grid.n_bins, len(elements)), complex)
-    np.add.at(uz, k, amp)
+    amp = amp * np.exp(1j * (waves.k[:, None] * elements.x[None, :] + phase.reshape(-1, phase.shape[-1])[:, :, None]))
+    uz = np.zeros((amp.shape[0], grid.n_bins, len(elements)), complex)
+    np.add.at(uz, (slice(None), k), amp)
+    uz = uz.reshape(*batch, grid.n_bins, len(elements))
     return 1j * uz, uz
 
 
@@ -235,9 +241,9 @@ def element_terms(elements: forces.Elements, waves, speed: float, grid: spectral
     elif method == "describing_function":
         linear = np.where(el.is_fin, 0.0, q * el.lift_coefficient) * (2 / np.pi) * np.abs(ux)
     else:
-        sigma_x = np.sqrt(0.5 * np.sum(np.abs(ux[1:]) ** 2, axis=0))
+        sigma_x = np.sqrt(0.5 * np.sum(np.abs(ux[..., 1:, :]) ** 2, axis=-2, keepdims=True))
         linear = np.broadcast_to(np.where(el.is_fin, 0.0, q * el.lift_coefficient)
-                                 * np.sqrt(2 / np.pi) * sigma_x, (grid.n_bins, n_el))
+                                 * np.sqrt(2 / np.pi) * sigma_x, ux.shape)
     return QuadraticTerms(a, b, g, uz, np.array(linear), q * el.drag_coefficient)
 
 
@@ -302,8 +308,9 @@ def solve(system, grid: spectral.FrequencyGrid, f_ext, elements: forces.Elements
     system : Coefficients or (n_bins, 2, 2) complex
         The linear model of eqs 1-15 on the grid's bins, or its receptance (numpy sign).
     grid : FrequencyGrid
-    f_ext : (n_bins, 2) complex
-        Wave exciting force (N) and moment (N m) on the bins.
+    f_ext : (..., n_bins, 2) complex
+        Wave exciting force (N) and moment (N m) on the bins; leading axes, with the same leading
+        axes on ``waves.phase``, are a batch of seas solved together.
     elements : Elements ; waves : Waves or None ; speed : float (U0, m/s)
         The same description as :class:`swathlib.forces.ViscousForces`.
     method : {'describing_function', 'stochastic'}
@@ -349,10 +356,9 @@ def solve(system, grid: spectral.FrequencyGrid, f_ext, elements: forces.Elements
         w = terms.w if waves is None else orbital_velocity_spectrum(waves, elements, grid)[1]
         printed = dataclasses.replace(terms, w=w)
         G, F_w = printed.force_matrices(grid.omega, c)
-        X = np.linalg.solve(np.eye(H.shape[-1]) - H @ G,
-                            np.einsum("kij,kj->ki", H, f_ext + F_w)[..., None])[..., 0]
+        X = np.linalg.solve(np.eye(H.shape[-1]) - H @ G, H @ (f_ext + F_w)[..., None])[..., 0]
     seconds = time.perf_counter() - start
-    XT = X.T
+    XT = np.swapaxes(X, -1, -2)
     x = spectral.to_time(XT, grid.n_time)
     v = spectral.to_time(1j * grid.omega * XT, grid.n_time)
     return EqlinResult(grid.omega, X, grid.t, x, v, c, hist, method, float(tol), seconds,

@@ -55,8 +55,8 @@ from .constants import KNOT
 from .controller import FinController
 
 __all__ = ["build_point", "solve_point", "convergence_map", "predicted_fixed_point", "sweep",
-           "ensembles", "ensemble_realization", "seed_point", "sweep_timing", "loop_gain_at", "significant_amplitude",
-           "load", "main", "GAMMA", "MAP_AXES"]
+           "ensembles", "ensemble_realization", "realization_inputs", "solve_realizations", "seed_point",
+           "sweep_timing", "loop_gain_at", "significant_amplitude", "load", "main", "GAMMA", "MAP_AXES"]
 
 log = logging.getLogger(__name__)
 
@@ -372,6 +372,32 @@ def predicted_fixed_point(ds: xr.Dataset) -> xr.DataArray:
 # ensembles
 # ---------------------------------------------------------------------------------------------
 
+def realization_inputs(base: scenarios.Problem, phases, amplitude=None):
+    """F_EXT (..., n_bins, 2), the wave on the bins (..., n_bins) and the Waves of a problem's sea for a
+    batch of phases (..., m): same tables, frequencies and (unless given) amplitudes as ``base``."""
+    amplitude = base.amplitude if amplitude is None else np.asarray(amplitude, float)
+    we = base.table.omega_e.values
+    loads = np.stack([base.table.force_amplitude.values, base.table.moment_amplitude.values], -1)
+    lph = np.stack([base.table.force_phase.values, base.table.moment_phase.values], -1)
+    f_ext, wave = linear.sine_wave_forcing(base.grid, we, amplitude, loads, lph, phases)
+    return f_ext, wave, forces.Waves.head_seas(amplitude, we, base.force.speed, phases)
+
+
+def solve_realizations(base: scenarios.Problem, phases, *, batch: int = 25, elements=None, amplitude=None,
+                       zero_speed_fins: str = "drag") -> np.ndarray:
+    """NFD amplitudes X (n, n_bins, 2) of a problem over n phase realisations (n, m), ``batch`` at a time
+    through the solver's batch axis; ``elements`` / ``amplitude`` replace the problem's (variants)."""
+    phases = np.asarray(phases, float)
+    elements = base.elements if elements is None else elements
+    X = np.empty((phases.shape[0], base.grid.n_bins, 2), complex)
+    for i in range(0, phases.shape[0], batch):
+        f_ext, _, waves = realization_inputs(base, phases[i:i + batch], amplitude)
+        model = forces.ViscousForces(elements, waves, base.force.speed, base.grid.t,
+                                     controller=base.scenario.fin_controller, zero_speed_fins=zero_speed_fins)
+        X[i:i + batch] = nfd.solve(base.grid.omega, base.H, f_ext, model).X
+    return X
+
+
 def _ensemble_one(name: str, n: int, batch: int, first_seed: int = 1000):
     """n realisations of a scenario: NFD batched (``batch`` per solve), eqlin per realisation."""
     scn = scenarios.SCENARIOS[name]
@@ -381,15 +407,8 @@ def _ensemble_one(name: str, n: int, batch: int, first_seed: int = 1000):
     we = base.table.omega_e.values
     loads = np.stack([base.table.force_amplitude.values, base.table.moment_amplitude.values], -1)
     lph = np.stack([base.table.force_phase.values, base.table.moment_phase.values], -1)
-    X = np.empty((n, base.grid.n_bins, 2), complex)
     t0 = time.perf_counter()
-    for i in range(0, n, batch):
-        ph = phases[i:i + batch]
-        f_ext, _ = linear.sine_wave_forcing(base.grid, we, base.amplitude, loads, lph, ph)
-        waves = forces.Waves.head_seas(base.amplitude, we, base.force.speed, ph)
-        model = forces.ViscousForces(base.elements, waves, base.force.speed, base.grid.t,
-                                     controller=scn.fin_controller)
-        X[i:i + batch] = nfd.solve(base.grid.omega, base.H, f_ext, model).X
+    X = solve_realizations(base, phases, batch=batch)
     nfd_seconds = time.perf_counter() - t0
     X_el = np.full_like(X, np.nan)
     if not scn.controller:
