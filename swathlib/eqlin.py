@@ -168,6 +168,23 @@ def solve_terms(omega, H, f_ext, terms: QuadraticTerms, *, method="describing_fu
     _check_method(method)
     omega, H = np.asarray(omega, float), np.asarray(H, complex)
     f_ext = np.asarray(f_ext, complex)
+    # Bins without forcing or wave velocity have X = 0 whatever c is: iterate on the others (and bin 0,
+    # which the stochastic rule's variance skips), then put the answer back on every bin.
+    forced = np.any(np.abs(f_ext) > 0, axis=-1) | np.any(np.abs(terms.w) > 0, axis=-1)
+    forced = np.any(forced.reshape(-1, omega.size), axis=0)
+    forced[0] = True
+    if not forced.all():
+        active = np.flatnonzero(forced)
+        sub = lambda a: a[..., active, :] if np.ndim(a) >= 2 else a
+        part = dataclasses.replace(terms, w=sub(terms.w), linear=sub(terms.linear))
+        X_a, c_a, hist = solve_terms(omega[active], H[active], f_ext[..., active, :], part, method=method,
+                                     tol=tol, max_iter=max_iter, relaxation=relaxation)
+        X = np.zeros(np.broadcast_shapes(f_ext.shape, (*terms.w.shape[:-1], f_ext.shape[-1])), complex)
+        X[..., active, :] = X_a
+        c = np.array(np.broadcast_to(terms.coefficients(terms.velocity(omega, X), method),
+                                     (*X.shape[:-1], terms.w.shape[-1])))
+        c[..., active, :] = c_a
+        return X, c, hist
     eye = np.eye(H.shape[-1])
     X = (H @ f_ext[..., None])[..., 0]
     c = terms.coefficients(terms.velocity(omega, X), method)

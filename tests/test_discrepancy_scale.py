@@ -16,13 +16,14 @@ def _el(p, **kw):
     return eqlin.solve_model(p.coefficients, p.grid, p.f_ext, p.force, **kw)
 
 
-@pytest.mark.parametrize("name, expected", [("scenario1", 0.0835), ("scenario3", 0.1841)])
+@pytest.mark.parametrize("name, expected", [("scenario1", 0.083519), ("scenario3", 0.184080)])
 def test_default_scale_reproduces_the_previous_numbers(problems, name, expected):
-    """Scale 1 is the code path of before (bitwise) and gives main's 8.35 % / 18.41 % at seed 1
-    (issue 15 quotes 8.4 % and 18.4 %; 0.0005 is the rounding of the four digits kept here)."""
+    """The default is scale 1 (bitwise the same as passing 1.0) and gives the discrepancy that main
+    stored before the parameter existed (0.0835185 and 0.1840803 in data/results at commit c525237;
+    issue 15 quotes them as 8.4 % and 18.4 %), to the 1e-6 kept here."""
     p = problems[name]
     assert np.array_equal(_el(p).X, _el(p, linearization_scale=1.0).X)
-    assert scenarios.resonance_comparison(p)["discrepancy"] == pytest.approx(expected, abs=5e-4)
+    assert scenarios.resonance_comparison(p)["discrepancy"] == pytest.approx(expected, abs=1e-6)
 
 
 @pytest.mark.parametrize("name", ["scenario1", "scenario3"])
