@@ -406,8 +406,11 @@ def damping_budget(name: str, linearization_scale: float = 1.0, *, craft=None, h
     hull lift's |V1| is the orbital velocity, so it grows with the sea) and ``drag`` (the equivalent
     cross-flow drag, proportional to the amplitude of linearization), each divided by the critical
     damping ``2 sqrt((M + A33) C33)`` at the resonance frequency; ``amplitude_dependent`` is the
-    fraction of the total damping that scales with the amplitude of linearization (drag, and lift
-    at 0 kn). The EL response then goes as about (scale)^(-amplitude_dependent / 2).
+    fraction f of the total damping that scales with the amplitude of linearization (drag, and lift
+    at 0 kn). For one resonant DOF with damping ``B_lin + kappa |X_s|`` linearized at the sea
+    ``s a``, ``X_s = s F / (B_lin + kappa |X_s|)`` and the printed-wave response ``X = X_s / s``
+    go locally as ``d ln X / d ln s = -f / (1 + f)`` (``exponent``): -1/2 for pure drag, 0 for
+    linear damping.
     """
     p = scenarios.build(name, craft=craft, hydro_ds=hydro_ds)
     k = scenarios.heave_resonance(scenarios.solve_nfd(p).X, p.wave)
@@ -423,7 +426,8 @@ def damping_budget(name: str, linearization_scale: float = 1.0, *, craft=None, h
            "lift": float(lin.sum()) / crit, "drag": float((c - lin).sum()) / crit}
     dependent = out["drag"] + (out["lift"] if p.force.speed == 0 else 0.0)
     out["total"] = out["radiation"] + out["lift"] + out["drag"]
-    out["amplitude_dependent"] = dependent / out["total"]
+    out["amplitude_dependent"] = f = dependent / out["total"]
+    out["exponent"] = -f / (1 + f)
     return out
 
 
