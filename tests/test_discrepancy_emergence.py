@@ -71,3 +71,19 @@ def test_every_scenario_file_has_the_emergence_attributes(name):
     for key in ("strut_emergence_fraction", "keel_emergence_fraction", "hull_emergence_fraction_any"):
         assert 0.0 <= ds.attrs[key] <= 1.0
     assert ds.hull_top_clearance.dims == ("station", "time")
+
+
+def test_hull_emergence_figure():
+    """plots.hull_emergence(ds) (called by chapters 8-10): one panel per station, the dry spans shaded."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from swathlib import plots
+
+    ds = scenarios.load_results("scenario3", check=False)
+    fig = plots.hull_emergence(ds)
+    assert isinstance(fig, matplotlib.figure.Figure) and len(fig.axes) == 3
+    assert "9.0 %" in fig.axes[0].get_title()          # the bow fraction of the file's attribute, 0.0898
+    plt.close(fig)

@@ -35,7 +35,11 @@ def hull_emergence(ds):
         ax.set_title(f"{station} (x = {x:+.1f} m): out of the water {100 * frac:.1f} % of the period",
                      fontsize=9, loc="left")
         ax.set_ylim(min(-1.0, 1.15 * y.min()), 1.15 * y.max())
-    axes[0].legend(fontsize=8, loc="upper right", ncol=2, framealpha=0.9)
+    handles, labels = axes[0].get_legend_handles_labels()
+    if "hull top out of the water" not in labels:          # no emergence at the first station: still explain the shading
+        from matplotlib.patches import Patch
+        handles, labels = handles + [Patch(color="C3", alpha=0.45)], labels + ["hull top out of the water"]
+    fig.legend(handles, labels, loc="outside lower center", ncol=2, fontsize=8)
     axes[-1].set_xlabel("time over one period (s)")
     name, speed = ds.attrs.get("scenario", ""), ds.attrs.get("speed_knots", np.nan)
     fig.suptitle(f"{name}, {speed:g} kn: top of the lower hull against the local wave (NFD motion)", fontsize=10)
@@ -88,10 +92,11 @@ def eqlin_explanations(ds):
         ax.plot(100 * ds.relative_difference_mean.sel(sel).values, y, "|", color=col, ms=12, mew=2, label="mean")
         ax.plot(100 * ds.relative_difference_seed1.sel(sel).values, y, "o", color="k", ms=4, label="seed 1")
         rep = 100 * float(ds.report_discrepancy.sel(sel))
-        ax.axvline(rep, color="k", ls="--", lw=1.2, label=f"the report: {rep:.0f} %")
+        ax.axvline(rep, color="k", ls="--", lw=1.2, label="the report's value")
         ax.axvline(0, color="0.6", lw=0.8)
-        ax.set(xlabel="A_EL / A_NFD − 1 (%)", title=f"{name}, {float(kn):g} kn")
-        ax.legend(fontsize=7, loc="lower right", framealpha=0.9)
+        ax.set(xlabel="A_EL / A_NFD − 1 (%)", title=f"{name}, {float(kn):g} kn (the report: {rep:.0f} %)")
+    handles, labels = axes[-1].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncol=4, fontsize=8)
     hyp = [i for i, k in enumerate(keys) if k == ds.attrs.get("hypothesis")]
     for i in hyp:
         for ax in axes:
