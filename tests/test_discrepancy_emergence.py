@@ -85,5 +85,5 @@ def test_hull_emergence_figure():
     ds = scenarios.load_results("scenario3", check=False)
     fig = plots.hull_emergence(ds)
     assert isinstance(fig, matplotlib.figure.Figure) and len(fig.axes) == 3
-    assert "9.0 %" in fig.axes[0].get_title()          # the bow fraction of the file's attribute, 0.0898
+    assert "9.0 %" in fig.axes[0].get_title(loc="left")        # the bow fraction of the file's attribute, 0.0898
     plt.close(fig)
