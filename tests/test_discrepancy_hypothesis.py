@@ -99,7 +99,7 @@ def test_every_row_has_a_verdict(stored):
                                               "sections_keel", "sections_top", "fins_off_0kn",
                                               "hull_lift_off_0kn", "el_denominator", "significant", "peak"}
     assert all(len(str(v)) > 20 for v in stored.verdict.values)
-    assert "hypothesis" in json.loads(stored.attrs["survivors"]) or stored.attrs["survivors"] == "[]"
+    assert json.loads(stored.attrs["survivors"]) == ["hypothesis"]       # the finding of the stored study
     assert np.isclose(stored.linearization_scale.min(), 0.5) and np.isclose(stored.linearization_scale.max(), 1.2)
 
 
