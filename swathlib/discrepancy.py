@@ -247,11 +247,6 @@ class _Speed:
         return _measure(alt.measure, X_nfd, X_el, self.wave_bins)
 
 
-def _stats(d: np.ndarray) -> dict:
-    return {"seed1": float(d[0]), "mean": float(np.mean(d)), "std": float(np.std(d, ddof=1)),
-            "p05": float(np.percentile(d, 5)), "p95": float(np.percentile(d, 95))}
-
-
 # ---------------------------------------------------------------------------------------------
 # the study
 # ---------------------------------------------------------------------------------------------
@@ -341,15 +336,32 @@ def _dataset(alternatives, scales, seeds, rows, curve, speeds) -> xr.Dataset:
         "criterion": "a row reproduces the report when 11 % (10 kn) and 35 % (0 kn) both lie inside its 5-95 % "
                      "seed band (the sign of the report's disagreement is not printed; EL above NFD is assumed)",
         "refutation": "The hypothesis is refuted if (a) the linear program of ref. 3 is shown to have been driven by, "
-                      "or linearized for, the printed amplitudes; or (b) a reconstruction of the craft whose damping "
-                      "budget at 0 kn is not drag-dominated gives the same pair of numbers without it; or (c) the "
-                      "report's amplitude were the one the linear program saw while its NFD ran waves sqrt(2) "
-                      "larger. Its signature: the 0 kn discrepancy is far more sensitive to the amplitude of "
-                      "linearization than the 10 kn one (the slopes of the scale curve).",
+                      "or linearized for, the printed amplitudes; or (b) a reconstruction of the craft whose heave "
+                      "damping at 0 kn is not drag-dominated gives the same pair of numbers without it. Its "
+                      "signature: the 0 kn discrepancy is far more sensitive to the amplitude of linearization "
+                      "than the 10 kn one (the slopes of the scale curve), because at 10 kn the hull and fin "
+                      "lift, linear in the motion, carries most of the heave damping.",
+        "why_others_fail": "Model changes (drag, sections, fins, hull lift, the sea of both programs) move both "
+                           "programs together and leave 0 kn far below 35 % (drag x4 reaches it only with a wide "
+                           "band and then misses 10 kn); the stochastic rule has the opposite sign; each wave alone "
+                           "is the baseline (the describing function decouples the frequencies); other measures "
+                           "are smaller, except the squared amplitude, which overshoots 10 kn.",
+        "wave15_force_phase_10kn": _wave15_verdict(),
         **io.provenance(n_seeds=int(seeds.size), alternatives=[dataclasses.asdict(a) for a in alternatives],
                         scales=list(map(float, scales)), names=list(NAMES)),
     }
     return ds
+
+
+def _wave15_verdict() -> str:
+    f = printed_phase_check(10.0, 15, "force")
+    m = printed_phase_check(10.0, 15, "moment")
+    w15, w14 = f[f.component == 15].iloc[0], f[f.component == 14].iloc[0]
+    return (f"not a misprint: printed {w15['printed (rad)']:.4f} rad steps {w15['printed step (rad)']:.4f} from wave 14, "
+            f"but lies {abs(w15['printed - computed (rad)']):.3f} rad from the fitted hull's phase (wave 14: "
+            f"{abs(w14['printed - computed (rad)']):.3f}); the computed curve steepens there and the same row's moment "
+            f"phase jumps {m[m.component == 15].iloc[0]['printed step (rad)']:.3f} rad (computed "
+            f"{m[m.component == 15].iloc[0]['computed step (rad)']:.3f}) at a cancellation of the moment")
 
 
 def verdicts(ds: xr.Dataset, alternatives=ALTERNATIVES):
