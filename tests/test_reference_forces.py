@@ -338,3 +338,37 @@ def test_one_column_deflection_broadcasts():
     model = _library(10 * KNOT, np.zeros(3), t, delta=delta)
     expect = reference(t, state, 10 * KNOT, np.zeros(3), np.broadcast_to(delta, (4, 5)))[2]
     np.testing.assert_allclose(model(t, np.zeros((2, 5)), np.array(state[2:])), expect, rtol=1e-10)
+
+
+def test_waves_accept_zero_amplitude_and_keep_arrays():
+    w = forces.Waves([0.0, 0.5], [0.5, 0.6], [0.0, 0.6], [0.1, 0.2])      # a calm component; omega_e = 0 allowed
+    for name in ("amplitude", "omega", "omega_e", "phase"):
+        arr = getattr(w, name)
+        assert isinstance(arr, np.ndarray) and not arr.flags.writeable, name
+    with pytest.raises(ValueError, match="omega_e >= 0"):
+        forces.Waves([0.5], [0.5], [-0.1], [0.0])
+
+
+def test_off_grid_times_recompute_the_waves():
+    """A call on other times than the model's gives the force at those times (not the cached grid's)."""
+    U = 10 * KNOT
+    gamma = np.array([0.3, 1.4, 4.0])
+    t = np.linspace(0, 60, 16)
+    model = _library(U, gamma, t)
+    shifted = t + 0.5
+    x, v = np.zeros((2, 16)), np.full((2, 16), 0.1)
+    np.testing.assert_allclose(model(shifted, x, v), _library(U, gamma, shifted)(shifted, x, v), rtol=1e-12)
+    assert not np.allclose(model(shifted, x, v), model(t, x, v))
+
+
+def test_batched_deflection():
+    """delta (2, 4, nt): a batch of two deflection histories gives the two forces."""
+    U, t = 10 * KNOT, np.linspace(0, 30, 8)
+    rng = np.random.default_rng(3)
+    delta = rng.uniform(-0.2, 0.2, (2, 4, 8))
+    model = _library(U, np.zeros(3), t, delta=delta)
+    state = (np.zeros(8), np.zeros(8), np.full(8, 0.2), np.zeros(8))
+    f = model(t, np.zeros((2, 8)), np.array(state[2:]))
+    assert f.shape == (2, 2, 8)
+    for b in range(2):
+        np.testing.assert_allclose(f[b], reference(t, state, U, np.zeros(3), delta[b])[2], rtol=1e-10)

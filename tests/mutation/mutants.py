@@ -64,6 +64,18 @@ def equivalent_reason(minus: list[str], plus: list[str]) -> str | None:
     if len(minus) != 1 or len(plus) != 1:
         return None
     m, p = minus[0], plus[0]
+    if re.match(r"\s*(logger|log)\.(debug|info|warning)\(", m):
+        return "a log message's text or arguments: no result depends on it"
+    for dt in ("float", "str", "complex"):
+        for alt in (f"dtype={dt}", f", {dt})"):
+            if alt in m and (p == m.replace(f"dtype={dt}", "dtype=None") or p == m.replace(f", dtype={dt})", ", )")
+                             or p == m.replace(f", {dt})", ", None)") or p == m.replace(f", {dt})", ", )")):
+                return (f"the {dt} cast of an input that numpy infers as {dt} for every valid input, or that enters "
+                        f"{dt} arithmetic at once: only an intermediate dtype differs")
+    if "_lift_per_speed(elements, speed, rho)" in m and "_lift_per_speed(elements, None, rho)" in p:
+        return "the zero-speed fin exclusion is multiplied by U0 (or U0^2) = 0 there: it cannot change the product"
+    if "speed == 0" in m and "c = np.where(elements.is_fin" in m:
+        return "only used multiplied by U0 or U0^2: at U0 = 0 the product is zero whatever the fin's coefficient"
     if "einsum(" in m and m.lower() == p.lower():
         return "einsum subscripts upper-cased consistently: the same contraction"
     if m.replace("reshape(-1", "reshape(-2") == p:
