@@ -37,7 +37,7 @@ SUBSETS = {
                    "test_reference_controller.py"],
     "eqlin": ["test_eqlin_describing_function.py", "test_reference_eqlin_constants.py"],
     "seaway": ["test_seaway_spectrum.py", "test_consistency_with_appendix_a.py", "test_reference_forces.py"],
-    "spectral": ["test_spectral_grid.py", "test_reference_nfd_residual.py", "test_nfd_linear_limit.py"],
+    "spectral": ["test_spectral_grid.py", "test_reference_spectral_grid.py", "test_reference_nfd_residual.py", "test_nfd_linear_limit.py"],
     "nfd": ["test_nfd_methods.py", "test_nfd_linear_limit.py", "test_nfd_consistency_with_solve_ivp.py",
             "test_reference_nfd_residual.py"],
     "linear": ["test_linear_transfer.py", "test_nfd_linear_limit.py", "test_reference_time_domain.py"],
