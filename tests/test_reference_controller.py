@@ -152,3 +152,22 @@ def test_rate_limiter_that_does_not_settle_raises():
     assert np.allclose(c.periodic(u, t).angle[:3], c.periodic(u, t, max_periods=5).angle[:3])
     with pytest.raises(ControllerError, match="raise max_periods"):
         c.periodic(u, t, max_periods=1)
+
+
+def test_three_dimensional_batch():
+    c = FinController()
+    rng = np.random.default_rng(4)
+    u = rng.normal(0, 8, (2, 3, 120))
+    run = c.run(u)
+    for i in range(2):
+        for j in range(3):
+            ref = _reference_controller(u[i, j], c.sample_time, c.tau, c.gain, c.delta_max, c.rate_max)
+            np.testing.assert_allclose(run.angle[i, j], ref, atol=1e-12)
+
+
+def test_grid_uniformity_is_checked_to_1e_9_of_the_step():
+    """An irregularity of 4e-9 s on a 2.3 s step (1.7e-9 of it, above rtol 1e-9) is not uniform."""
+    c = FinController()
+    t = np.arange(64) * 2.3 + 4e-9 * (-1.0) ** np.arange(64)
+    with pytest.raises(ValueError, match="^t must be uniformly spaced"):
+        c.periodic(np.zeros(64), t)

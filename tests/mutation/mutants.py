@@ -46,7 +46,25 @@ SUBSETS = {
 }
 
 #: mutant name -> why it is equivalent (cannot change any result). Filled from the survivors' review.
-EQUIVALENT: dict[str, str] = {}
+EQUIVALENT: dict[str, str] = {
+    # controller (reviewed for this version of the code)
+    "swathlib.controller.x__periodic_rate_limit__mutmut_20": "skips the no-limit shortcut: the marching path "
+        "then returns the same periodic solution (the shortcut is a speed-up)",
+    "swathlib.controller.x__periodic_rate_limit__mutmut_21": "jump exactly equal to the step: clipping by the step "
+        "or following the lag gives the same value",
+    "swathlib.controller.x__periodic_rate_limit__mutmut_26": "another start value for the periodic march: the "
+        "periodic solution is reached whatever the start once the limiter catches up (only the passes differ)",
+    "swathlib.controller.x__periodic_rate_limit__mutmut_27": "as _26: another start value of the periodic march",
+    "swathlib.controller.x__periodic_rate_limit__mutmut_40": "mismatch exactly equal to tol (1e-12 rad): a "
+        "measure-zero boundary",
+    "swathlib.controller.x__rate_limit_row__mutmut_3": "yk - d == step: d + step equals yk, the same value",
+    "swathlib.controller.x__rate_limit_row__mutmut_7": "d - yk == step: d - step equals yk, the same value",
+    "swathlib.controller.x__interpolate__mutmut_14": "the fine spectrum's length past the coarse bins holds only "
+        "zeros: irfft pads or truncates zeros, the same signal",
+    "swathlib.controller.x__interpolate__mutmut_17": "as _14 (n q // 3 + 1 >= n // 2 + 1 for every q >= 2)",
+    "swathlib.controller.x__interpolate__mutmut_18": "as _14: one more zero bin, truncated by irfft",
+    "swathlib.controller.xǁFinControllerǁ_lag__mutmut_21": "lfilter's default axis is -1",
+}
 
 _STRING = re.compile(r"""(?:[rbf]?"(?:[^"\\]|\\.)*"|[rbf]?'(?:[^'\\]|\\.)*')""")
 _MESSAGE_LINE = re.compile(r"""raise |Error\(|^\s*f?["']|_positive\(|_finite\(""")
