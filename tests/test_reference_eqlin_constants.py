@@ -258,3 +258,38 @@ def test_bad_receptance_is_one_line_error(shape):
     el, waves, grid = _case(0.0)
     with pytest.raises(ValueError, match="^give Coefficients on the grid's bins or a receptance H"):
         eqlin.solve(np.ones(shape, complex), grid, np.zeros((grid.n_bins, 2)), el, waves, 0.0)
+
+
+@pytest.mark.parametrize("scale", [0.5, 1 / np.sqrt(2)])
+def test_linearization_scale_freezes_the_coefficients_of_the_scaled_sea(scale):
+    """linearization_scale s: the coefficients are those of the sea with s x the wave amplitudes (and s x F_EXT);
+    the response is then the linear response to the printed sea through them (written here)."""
+    speed = 10 * 1852 / 3600
+    el, waves, grid = _case(speed)
+    H, f = _system(grid)
+    scaled = forces.Waves(waves.amplitude * scale, waves.omega, waves.omega_e, waves.phase, waves.g)
+    ref_scaled = eqlin.solve(H, grid, scale * f, el, scaled, speed)
+    r = eqlin.solve(H, grid, f, el, waves, speed, linearization_scale=scale)
+    np.testing.assert_allclose(r.coefficients, ref_scaled.coefficients, rtol=1e-12)
+    terms = eqlin.element_terms(el, waves, speed, grid)                 # w of the printed sea
+    G_, F_w = terms.force_matrices(grid.omega, ref_scaled.coefficients)
+    X = np.linalg.solve(np.eye(2) - H @ G_, np.einsum("kij,kj->ki", H, f + F_w)[..., None])[..., 0]
+    np.testing.assert_allclose(r.X, X, rtol=1e-10, atol=1e-12 * np.abs(X).max())
+    assert r.linearization_scale == scale
+    assert not np.allclose(r.X, eqlin.solve(H, grid, f, el, waves, speed).X, rtol=1e-4)
+    with pytest.raises(ValueError, match="^linearization_scale must be a positive number"):
+        eqlin.solve(H, grid, f, el, waves, speed, linearization_scale=0.0)
+
+
+def test_batch_of_seas_equals_one_by_one():
+    """Phases (2, m): two seas solved together give each sea's solution."""
+    speed = 10 * 1852 / 3600
+    el, _, grid = _case(speed)
+    H, f = _system(grid)
+    phases = np.array([[0.4], [2.0]])
+    waves = forces.Waves.head_seas([AMPLITUDE], [OMEGA_E], speed, phases)
+    ux, uz = eqlin.orbital_velocity_spectrum(waves, el, grid)
+    assert uz.shape == (2, grid.n_bins, 2)
+    for b in range(2):
+        one = forces.Waves.head_seas([AMPLITUDE], [OMEGA_E], speed, phases[b])
+        np.testing.assert_allclose(uz[b], eqlin.orbital_velocity_spectrum(one, el, grid)[1], rtol=1e-13)
