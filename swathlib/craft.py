@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import io
 from .constants import G, RHO
 
 __all__ = ["Craft", "CraftError", "Entry", "load", "write", "entries_from_geometry", "write_from_fit",
@@ -143,6 +144,9 @@ def _check_entry(where: str, key: str, raw) -> Entry:
     if raw["unit"] != unit:
         raise CraftError(f"{where}: entry '{key}' has unit {raw['unit']!r}; give it in {unit!r} (SI)")
     value = raw["value"]
+    if isinstance(value, bool) or isinstance(value, list) and any(isinstance(v, bool) for v in value):
+        raise CraftError(f"{where}: entry '{key}' has a boolean value ({str(value).lower()}); give a number "
+                         f"in {unit!r}")
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
@@ -193,10 +197,20 @@ def load(path: Path | str | None = None) -> Craft:
     path = Path(path) if path is not None else CRAFT_PATH
     where = _where(path)
     try:
+        io.check_manifest(path)
         with open(path, "rb") as fh:
             tree = tomllib.load(fh)
     except FileNotFoundError:
         raise CraftError(f"{where}: no such file; rebuild it with `python -m swathlib.fitting`") from None
+    except IsADirectoryError:
+        raise CraftError(f"{where} is a folder, not a craft file (TOML)") from None
+    except io.DataFileError as e:
+        raise CraftError(str(e)) from None
+    except OSError as e:
+        raise CraftError(f"{where}: cannot be read ({e.strerror or e})") from None
+    except UnicodeDecodeError as e:
+        raise CraftError(f"{where}: not a UTF-8 text file (byte {e.start} is {e.object[e.start:e.start + 1]!r}; "
+                         f"binary, or UTF-16?): write it as UTF-8 TOML") from None
     except tomllib.TOMLDecodeError as e:
         raise CraftError(f"{where}: not valid TOML ({e})") from None
     tree.pop("meta", None)
@@ -364,8 +378,13 @@ def write(entries: dict, path: Path | str | None = None, *, header: str = "") ->
         lines += [f"{f} = {_toml_value(e[f])}" for f in FIELDS if f in e]
         lines.append("")
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    tmp.write_text("\n".join(lines))
-    os.replace(tmp, path)
+    try:
+        tmp.write_text("\n".join(lines))
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+    io.update_manifest(path, only_listed=True)     # a deliberate regeneration of the shipped craft
     return path
 
 

@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import hull, seaway
+from . import hull, io, seaway
 from .constants import G, KNOT, RHO
 from .report import DATA_DIR, SPEEDS_KNOTS, appendix_a
 
@@ -373,6 +373,7 @@ def _write_json_atomic(path: Path, obj) -> None:
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     tmp.write_text(json.dumps(obj, indent=1, default=float) + "\n")
     os.replace(tmp, path)
+    io.update_manifest(path, only_listed=True)     # a deliberate regeneration of the shipped fit
 
 
 def load_fit(path: Path | str = FIT_PATH) -> dict:
@@ -380,6 +381,7 @@ def load_fit(path: Path | str = FIT_PATH) -> dict:
     path = Path(path)
     if not path.exists():
         raise FileNotFoundError(f"{path}: no stored fit; run `python -m swathlib.fitting` to make it")
+    io.check_manifest(path)
     return json.loads(path.read_text())
 
 

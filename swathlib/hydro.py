@@ -351,7 +351,37 @@ def load(path: Path | str | None = None) -> xr.Dataset:
     path = Path(path) if path is not None else HYDRO_PATH
     if not path.exists():
         raise FileNotFoundError(f"{path}: no hydrodynamic database; rebuild it with `python -m swathlib hydro`")
-    return io.read(path)
+    ds = io.read(path)
+    _check_database(ds, path)
+    return ds
+
+
+#: The contract's variables of the database and their dimensions.
+_REQUIRED = {
+    "added_mass": ("speed_knots", "omega", "influenced_dof", "radiating_dof"),
+    "radiation_damping": ("speed_knots", "omega", "influenced_dof", "radiating_dof"),
+    "excitation_force": ("speed_knots", "omega", "influenced_dof"),
+    "hydrostatic_stiffness": ("influenced_dof", "radiating_dof"),
+    "inertia_matrix": ("influenced_dof", "radiating_dof"),
+}
+
+
+def _check_database(ds: xr.Dataset, path) -> None:
+    """An incomplete or damaged database is an :class:`swathlib.io.DataFileError` naming the file and the variable."""
+    fix = "rebuild it with `python -m swathlib hydro`"
+    for name, dims in _REQUIRED.items():
+        if name not in ds:
+            raise io.DataFileError(f"{path}: not a complete hydrodynamic database (no variable {name!r}): {fix}")
+        if tuple(ds[name].dims) != dims:
+            raise io.DataFileError(f"{path}: {name} has dimensions {ds[name].dims}, expected {dims}: {fix}")
+        if ds[name].size == 0 or not np.all(np.isfinite(ds[name].values)):
+            raise io.DataFileError(f"{path}: {name} is empty or holds NaN or infinite values: {fix}")
+    for dim in ("influenced_dof", "radiating_dof"):
+        if list(ds[dim].values) != ["Heave", "Pitch"]:
+            raise io.DataFileError(f"{path}: {dim} is {list(ds[dim].values)}, expected ['Heave', 'Pitch']: {fix}")
+    w = ds.omega.values
+    if w.size < 2 or w[0] != 0 or np.any(np.diff(w) <= 0):
+        raise io.DataFileError(f"{path}: omega must start at 0 and increase: {fix}")
 
 
 def at_speed(ds, speed_knots: float):

@@ -9,10 +9,16 @@ writes to a temporary file beside the target and renames it, so no half-written 
 from __future__ import annotations
 
 import datetime as _dt
+import errno
+import hashlib
 import json
+import math
 import os
+import signal
 import subprocess
 import tempfile
+import threading
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -20,7 +26,21 @@ import xarray as xr
 
 from . import __version__
 
-__all__ = ["VARIABLES", "annotate", "provenance", "write", "read", "git_commit"]
+__all__ = ["VARIABLES", "annotate", "provenance", "write", "read", "git_commit", "DataFileError", "WriteError",
+           "DATA_DIR", "MANIFEST_PATH", "sha256", "check_manifest", "update_manifest", "differences"]
+
+#: The shipped data files (the same folder as :data:`swathlib.report.DATA_DIR`).
+DATA_DIR = Path(__file__).resolve().parent.parent / "data"
+
+
+class DataFileError(ValueError):
+    """A data file that cannot be used (unreadable, corrupt, changed since it was written, stale): the
+    message is one line naming the file and how to regenerate it."""
+
+
+class WriteError(OSError):
+    """A result that could not be written (disk full, read-only, not a folder): one line naming the file;
+    nothing is left behind and any previous file is intact."""
 
 #: long_name and units of every variable and coordinate that swathlib writes.
 VARIABLES: dict[str, tuple[str, str]] = {
@@ -123,26 +143,121 @@ def _merge_complex(ds: xr.Dataset) -> xr.Dataset:
     return out.drop_vars("complex")
 
 
-def write(ds: xr.Dataset, path) -> Path:
+def write(ds: xr.Dataset, path, *, manifest: bool | None = None) -> Path:
     """Write ``ds`` to netCDF at ``path`` atomically (a temporary file, then a rename).
 
     Complex variables are stored split into the ``complex`` dimension; attributes that netCDF
     cannot hold (booleans, None) are converted to strings or integers.
+
+    A failure (disk full, read-only file system, a folder in the way) raises :class:`WriteError`
+    with the temporary file removed and any previous file intact; so do SIGINT and SIGTERM during
+    the write (the signal is then passed on: KeyboardInterrupt, or death by SIGTERM).
+    ``manifest``: whether to record the new file's sha256 in :data:`MANIFEST_PATH` (a shipped data
+    file regenerated on purpose, :func:`update_manifest`); by default, when the file is already listed.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        blocker = next((p for p in path.parents if p.exists() and not p.is_dir()), None)
+        why = f"{blocker} is a file, not a folder" if blocker else _os_reason(exc)
+        raise WriteError(f"{path}: cannot create its folder ({why})") from None
+    if path.is_dir():
+        raise WriteError(f"{path} is a folder: give a file name, or remove the folder")
     ds = _split_complex(annotate(ds))
     ds.attrs = {k: _attr(v) for k, v in ds.attrs.items()}
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
+    tmp = None
     try:
-        ds.to_netcdf(tmp, engine="h5netcdf")
-        os.chmod(tmp, 0o644)          # mkstemp makes the file private; results are for everyone to read
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
+        with _signals_raise():
+            data = _netcdf_bytes(ds)
+            fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+            with os.fdopen(fd, "wb") as fh:
+                fh.write(data)
+                fh.flush()
+                os.fsync(fh.fileno())
+            os.chmod(tmp, 0o644)          # mkstemp makes the file private; results are for everyone to read
+            os.replace(tmp, path)
+    except _Signal as sig:
+        _unlink(tmp)
+        sig.pass_on()
         raise
+    except BaseException as exc:
+        _unlink(tmp)
+        if isinstance(exc, OSError) and not isinstance(exc, WriteError):
+            raise WriteError(f"{path}: could not be written ({_os_reason(exc)}); nothing was left behind"
+                             f"{' and the previous file is intact' if path.exists() else ''}") from None
+        raise
+    if manifest or manifest is None:
+        update_manifest(path, only_listed=manifest is None)
     return path
+
+
+def _netcdf_bytes(ds: xr.Dataset) -> memoryview:
+    """The netCDF-4 file as bytes in memory. Written to disk by plain Python afterwards, because HDF5
+    crashes the process (segmentation fault) when the disk fills under it; Python raises ENOSPC."""
+    return ds.to_netcdf(engine="h5netcdf")
+
+
+def _unlink(tmp) -> None:
+    if tmp is not None:
+        try:
+            Path(tmp).unlink(missing_ok=True)
+        except OSError:
+            pass
+
+
+def _os_reason(exc: BaseException) -> str:
+    """The reason of an OSError in a few words (h5py wraps ENOSPC in long messages)."""
+    text = str(exc)
+    if getattr(exc, "errno", None) == errno.ENOSPC or "No space left" in text:
+        return "no space left on the device"
+    if getattr(exc, "errno", None) in (errno.EROFS,) or "Read-only file system" in text:
+        return "read-only file system"
+    if getattr(exc, "errno", None) in (errno.EACCES, errno.EPERM) or "Permission denied" in text:
+        return "permission denied"
+    return (getattr(exc, "strerror", None) or text.splitlines()[0] if text else type(exc).__name__)[:200]
+
+
+class _Signal(BaseException):
+    """SIGTERM or SIGINT arrived during a write (raised by the handler :func:`_signals_raise` installs)."""
+
+    def __init__(self, signum, previous):
+        super().__init__(signum)
+        self.signum, self.previous = signum, previous
+
+    def pass_on(self):
+        """After clean-up: behave as the signal would have without the write (previous handler)."""
+        prev = self.previous
+        if callable(prev):
+            prev(self.signum, None)          # e.g. Python's default SIGINT handler: KeyboardInterrupt
+        elif prev == signal.SIG_DFL:
+            if self.signum == signal.SIGINT:
+                raise KeyboardInterrupt
+            signal.signal(self.signum, signal.SIG_DFL)
+            os.kill(os.getpid(), self.signum)   # die by the signal, as the caller expects
+            raise SystemExit(128 + self.signum)
+
+
+@contextmanager
+def _signals_raise():
+    """Turn SIGINT and SIGTERM into :class:`_Signal` while the block runs; restore the handlers after."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = {}
+    def handler(signum, frame):
+        raise _Signal(signum, previous[signum])
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        prev = signal.getsignal(sig)
+        if prev is signal.SIG_IGN or prev is None:
+            continue                          # ignored (or set outside Python): leave it so
+        previous[sig] = prev
+        signal.signal(sig, handler)
+    try:
+        yield
+    finally:
+        for sig, prev in previous.items():
+            signal.signal(sig, prev)
 
 
 def _attr(v):
@@ -156,9 +271,292 @@ def _attr(v):
 
 
 def read(path) -> xr.Dataset:
-    """Open a swathlib netCDF file, with complex variables put back together, loaded into memory."""
+    """Open a swathlib netCDF file, with complex variables put back together, loaded into memory.
+
+    A shipped data file listed in :data:`MANIFEST_PATH` is checked against its sha256 first. A file
+    that is not readable netCDF (empty, truncated, corrupt, a folder) raises :class:`DataFileError`
+    naming it.
+    """
     path = Path(path)
     if not path.exists():
         raise FileNotFoundError(f"{path}: no such file")
-    with xr.open_dataset(path, engine="h5netcdf") as ds:
-        return _merge_complex(ds.load())
+    if path.is_dir():
+        raise DataFileError(f"{path} is a folder, not a netCDF file{_regenerate_hint(path)}")
+    check_manifest(path)
+    try:
+        with xr.open_dataset(path, engine="h5netcdf") as ds:
+            return _merge_complex(ds.load())
+    except Exception as exc:
+        reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        if "(" in reason and reason.startswith("Unable to"):
+            reason = reason[reason.index("(") + 1:].rstrip(")")      # h5py: "Unable to open file (why)"
+        raise DataFileError(f"{path}: not a readable netCDF file ({reason[:160]}){_regenerate_hint(path)}") from None
+
+
+# ---------------------------------------------------------------------------------------------
+# the manifest of shipped data files: a changed byte is noticed at load
+# ---------------------------------------------------------------------------------------------
+
+#: sha256 of every shipped data file, in ``sha256sum`` format (``cd data && sha256sum -c MANIFEST.sha256``).
+MANIFEST_PATH = DATA_DIR / "MANIFEST.sha256"
+
+#: How each shipped file is regenerated (paths relative to data/; the first matching prefix wins).
+REGENERATE = {
+    "swath6a_hydro.nc": "python -m swathlib hydro",
+    "results/scenario": "python -m swathlib run all",
+    "results/convergence_map.nc": "python -m swathlib.study",
+    "results/ensembles.nc": "python -m swathlib.study",
+    "swath6a.toml": "python -m swathlib.fitting",
+    "craft_fit.json": "python -m swathlib.fitting",
+    "appendix_a": "git checkout -- data/{name} (transcribed from the report)",
+    "report_departures.csv": "git checkout -- data/{name} (written by hand)",
+}
+
+
+def sha256(path) -> str:
+    """The sha256 of a file's bytes, hex."""
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def _manifest_key(path) -> str | None:
+    """The manifest's name of ``path`` (relative to data/), or None outside data/."""
+    try:
+        return Path(os.path.abspath(path)).relative_to(DATA_DIR).as_posix()
+    except ValueError:
+        return None
+
+
+def _read_manifest() -> dict[str, str]:
+    try:
+        text = MANIFEST_PATH.read_text()
+    except FileNotFoundError:
+        return {}
+    out = {}
+    for line in text.splitlines():
+        if line.strip() and not line.startswith("#"):
+            digest, _, name = line.partition("  ")
+            out[name.strip()] = digest.strip()
+    return out
+
+
+def _regenerate_hint(path) -> str:
+    key = _manifest_key(path)
+    if key is None:
+        return ""
+    for prefix, command in REGENERATE.items():
+        if key.startswith(prefix):
+            return f": regenerate it with `{command.format(name=key)}`"
+    return ""
+
+
+def check_manifest(path) -> None:
+    """Raise :class:`DataFileError` if ``path`` is a shipped data file whose sha256 is not the manifest's.
+
+    Files outside data/ and files the manifest does not list are not checked.
+    """
+    key = _manifest_key(path)
+    if key is None:
+        return
+    expected = _read_manifest().get(key)
+    if expected is None:
+        return
+    try:
+        actual = sha256(path)
+    except IsADirectoryError:
+        raise DataFileError(f"{path} is a folder, not a file{_regenerate_hint(path)}") from None
+    except OSError as exc:
+        raise DataFileError(f"{path}: cannot be read ({_os_reason(exc)})") from None
+    if actual != expected:
+        raise DataFileError(
+            f"{path} has changed since it was written (sha256 {actual[:12]}... is not {expected[:12]}... in "
+            f"{MANIFEST_PATH.name}){_regenerate_hint(path)}; if you changed it on purpose, record it with "
+            f"`python -m swathlib.io manifest data/{key}`")
+
+
+def update_manifest(*paths, only_listed: bool = False) -> Path:
+    """Record the sha256 of shipped data files in :data:`MANIFEST_PATH` (the one way to do it).
+
+    Writers of canonical files call this after regenerating them on purpose (:func:`write` does it
+    itself for a file already listed). Paths outside data/ are an error, or, with ``only_listed``,
+    ignored together with files the manifest does not list yet.
+    """
+    entries = _read_manifest()
+    changed = False
+    for p in paths:
+        key = _manifest_key(p)
+        if only_listed and (key is None or key not in entries):
+            continue
+        if key is None:
+            raise ValueError(f"{p} is not under {DATA_DIR}: only shipped data files go in the manifest")
+        entries[key] = sha256(p)
+        changed = True
+    if not changed:
+        return MANIFEST_PATH
+    lines = ["# sha256 of the shipped data files, checked at load (swathlib.io.check_manifest).",
+             "# Regenerate a file with its command (README), which updates its line; by hand:",
+             "# python -m swathlib.io manifest data/FILE.  Check all: cd data && sha256sum -c MANIFEST.sha256"]
+    lines += [f"{digest}  {key}" for key, digest in sorted(entries.items())]
+    fd, tmp = tempfile.mkstemp(prefix=".MANIFEST.", suffix=".tmp", dir=MANIFEST_PATH.parent)
+    try:
+        with os.fdopen(fd, "w") as fh:
+            fh.write("\n".join(lines) + "\n")
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, MANIFEST_PATH)
+    except BaseException:
+        _unlink(tmp)
+        raise
+    return MANIFEST_PATH
+
+
+# ---------------------------------------------------------------------------------------------
+# comparing a stored dataset with a fresh computation
+# ---------------------------------------------------------------------------------------------
+
+#: Attributes that record when, where and how fast, not what: never compared.
+PROVENANCE_ATTRS = ("swathlib_version", "git_commit", "created_utc", "inputs", "title")
+
+
+def _where_in(da: xr.DataArray, flat_index: int) -> str:
+    idx = np.unravel_index(flat_index, da.shape)
+    parts = []
+    for dim, i in zip(da.dims, idx):
+        label = da[dim].values[i] if dim in da.coords else i
+        parts.append(f"{dim}={label:.4g}" if isinstance(label, (float, np.floating)) else f"{dim}={label}")
+    return " at " + ", ".join(parts) if parts else ""
+
+
+def _numeric_difference(name, a: np.ndarray, b: np.ndarray, *, rtol, phase_atol, is_phase, da=None):
+    """One phrase saying how the stored ``a`` differs from the fresh ``b``, or None."""
+    a, b = np.asarray(a), np.asarray(b)
+    at = (lambda i: _where_in(da, i)) if da is not None else (lambda i: "")
+    if a.dtype.kind not in "fc" and b.dtype.kind not in "fc":
+        if a.shape == b.shape and np.array_equal(a, b):
+            return None
+        i = int(np.flatnonzero((a != b).ravel())[0]) if a.shape == b.shape else 0
+        return f"{name}{at(i)} is {a.ravel()[i]!r}, the code gives {b.ravel()[i]!r}"
+    dt = complex if "c" in (a.dtype.kind, b.dtype.kind) else float
+    a, b = a.astype(dt).ravel(), b.astype(dt).ravel()
+    nan_a, nan_b = np.isnan(a), np.isnan(b)
+    for mask, text in ((nan_a & ~nan_b, "NaN where the code gives a number"),
+                       (nan_b & ~nan_a, "a number where the code gives NaN")):
+        if np.any(mask):
+            i = int(np.flatnonzero(mask)[0])
+            return f"{name}{at(i)} is {a[i]:.6g}: {text} ({b[i]:.6g}; {int(mask.sum())} such values)"
+    fin = np.isfinite(a) & np.isfinite(b)
+    odd = ~fin & ~nan_a & (a != b)                      # infinities that do not match
+    if np.any(odd):
+        i = int(np.flatnonzero(odd)[0])
+        return f"{name}{at(i)} is {a[i]}, the code gives {b[i]}"
+    if not np.any(fin):
+        return None
+    af, bf = np.where(fin, a, 0), np.where(fin, b, 0)
+    if is_phase:
+        diff, tol, unit = np.abs(np.angle(np.exp(1j * (af.real - bf.real)))), phase_atol, "rad"
+    else:
+        scale = float(np.max(np.abs(bf)))
+        diff, tol, unit = np.abs(af - bf) / (scale if scale > 0 else 1.0), rtol, "of its largest value"
+    i = int(np.argmax(diff))
+    if diff[i] > tol:
+        return f"{name}{at(i)} is {a[i]:.6g}, the code gives {b[i]:.6g} (off by {diff[i]:.2g} {unit}; tolerance {tol:g})"
+    return None
+
+
+def _number(v):
+    """An attribute as a float (numbers, numpy scalars, bools) or None (strings and the rest)."""
+    if isinstance(v, (bool, np.bool_, int, float, np.integer, np.floating)):
+        return float(v)
+    if isinstance(v, np.ndarray) and v.size == 1 and v.dtype.kind in "biuf":
+        return float(v.ravel()[0])
+    return None
+
+
+def differences(stored: xr.Dataset, fresh: xr.Dataset, *, rtol: float = 1e-6, phase_atol: float = 1e-6,
+                skip=()) -> list[str]:
+    """How ``stored`` differs from ``fresh``, one short phrase per variable or attribute (empty: they agree).
+
+    Generic: every variable, coordinate and attribute of either dataset is compared, so a quantity
+    added to the writer is checked without a change here. Numbers: NaN and infinities must be where
+    the fresh values have them; elsewhere the largest difference must be at most ``rtol`` times the
+    variable's largest fresh magnitude; variables named ``*phase*`` are compared modulo 2 pi to
+    ``phase_atol`` rad; integers, strings and labels exactly. Skipped: ``skip`` (names), attributes in
+    :data:`PROVENANCE_ATTRS` and any name containing ``seconds``, ``created`` or ``commit`` (when
+    and how fast, not what).
+    """
+    def skipped(name):
+        return name in skip or any(w in name for w in ("seconds", "created", "commit"))
+
+    out = []
+    for name in sorted(set(stored.variables) | set(fresh.variables), key=str):
+        if skipped(str(name)):
+            continue
+        if name not in stored.variables:
+            out.append(f"variable {name!r} is missing")
+            continue
+        if name not in fresh.variables:
+            out.append(f"variable {name!r} is not written by this code")
+            continue
+        a, b = stored[name], fresh[name]
+        if a.dims != b.dims or a.shape != b.shape:
+            out.append(f"{name} has dimensions {dict(zip(a.dims, a.shape))}, the code gives {dict(zip(b.dims, b.shape))}")
+            continue
+        msg = _numeric_difference(name, a.values, b.values, rtol=rtol, phase_atol=phase_atol,
+                                  is_phase="phase" in str(name) and b.attrs.get("units") == "rad", da=a)
+        if msg:
+            out.append(msg)
+    for key in sorted(set(stored.attrs) | set(fresh.attrs)):
+        if key in PROVENANCE_ATTRS or skipped(key):
+            continue
+        if key not in stored.attrs:
+            out.append(f"attribute {key!r} is missing")
+            continue
+        if key not in fresh.attrs:
+            out.append(f"attribute {key!r} is not written by this code")
+            continue
+        a, b = stored.attrs[key], fresh.attrs[key]
+        na, nb = _number(a), _number(_attr(b))
+        if na is not None and nb is not None:
+            if math.isnan(na) != math.isnan(nb):
+                out.append(f"attribute {key} is {na:.6g} where the code gives {nb:.6g}")
+            elif not math.isnan(na) and abs(na - nb) > rtol * max(abs(nb), 1e-300) and na != nb:
+                out.append(f"attribute {key} is {na:.6g}, the code gives {nb:.6g}")
+        elif str(a) != str(_attr(b)):
+            out.append(f"attribute {key} is {str(a)[:60]!r}, the code gives {str(_attr(b))[:60]!r}")
+    return out
+
+
+def _main(argv=None) -> int:
+    """``python -m swathlib.io manifest [FILE ...]``: record (or, without files, check) the shipped files' sha256."""
+    import sys
+
+    argv = sys.argv[1:] if argv is None else argv
+    if not argv or argv[0] != "manifest":
+        print("usage: python -m swathlib.io manifest [data/FILE ...]", file=sys.stderr)
+        return 2
+    if len(argv) > 1:
+        try:
+            update_manifest(*argv[1:])
+        except (ValueError, OSError) as exc:
+            print(f"swathlib.io manifest: error: {exc}", file=sys.stderr)
+            return 2
+        print(f"recorded {len(argv) - 1} file(s) in {MANIFEST_PATH}")
+        return 0
+    bad = 0
+    for key in _read_manifest():
+        try:
+            check_manifest(DATA_DIR / key)
+        except DataFileError as exc:
+            print(exc, file=sys.stderr)
+            bad += 1
+        except FileNotFoundError:
+            print(f"{DATA_DIR / key}: listed in the manifest but missing", file=sys.stderr)
+            bad += 1
+    print(f"{len(_read_manifest()) - bad} of {len(_read_manifest())} shipped files match {MANIFEST_PATH.name}")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(_main())

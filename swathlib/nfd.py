@@ -66,6 +66,7 @@ References
 from __future__ import annotations
 
 import logging
+import math
 import time
 from collections import deque
 from dataclasses import dataclass, field
@@ -202,6 +203,8 @@ class _System:
         if f_ext.ndim < 2 or f_ext.shape[-2] != n:
             raise ValueError(f"f_ext must have shape (..., n={n}, d), got {f_ext.shape}")
         d = f_ext.shape[-1]
+        if d < 1:
+            raise ValueError(f"f_ext must have at least one degree of freedom (shape (..., n, d), d >= 1), got {f_ext.shape}")
         if H.ndim < 3 or H.shape[-3:] != (n, d, d):
             raise ValueError(f"H must have shape (..., {n}, {d}, {d}), got {H.shape}")
         if not (np.all(np.isfinite(H)) and np.all(np.isfinite(f_ext))):
@@ -224,7 +227,13 @@ class _System:
         """Block I: the force over one period, with its shape checked."""
         self.n_calls += 1
         with np.errstate(over="ignore", invalid="ignore"):
-            f = np.asarray(self.force(self.t, x, v), dtype=float)
+            f = np.asarray(self.force(self.t, x, v))
+        if f.dtype.kind == "c":
+            raise ValueError("force(t, x, v) returned complex values: it must return the real force in time "
+                             f"(dtype {f.dtype}); an imaginary part would be dropped silently")
+        if f.dtype.kind not in "fiub":
+            raise ValueError(f"force(t, x, v) must return real numbers, got dtype {f.dtype}")
+        f = f.astype(float, copy=False)
         if f.shape != x.shape:
             raise ValueError(f"force(t, x, v) must return the shape of x {x.shape} (broadcasting "
                              f"over leading axes), got {f.shape}")
@@ -646,6 +655,7 @@ def solve(omega, H, f_ext, force, *, method=DEFAULT_METHOD, G=None, tol=1e-8, ma
     """
     if method not in _IMPLEMENTATIONS:
         raise ValueError(f"unknown NFD method {method!r}; choose one of {', '.join(METHODS)}")
+    _check_tolerances(tol, max_iter)
     unknown = set(options or {}) - set(DEFAULT_OPTIONS[method])
     if unknown:
         raise ValueError(f"unknown options for {method!r}: {sorted(unknown)}; "
@@ -664,6 +674,16 @@ def solve(omega, H, f_ext, force, *, method=DEFAULT_METHOD, G=None, tol=1e-8, ma
                      residuals=np.asarray(mon.eps), method=method, tol=float(tol),
                      max_iter=int(max_iter), n_force_calls=sys.n_calls, G_source=split.source,
                      seconds=seconds, options=opts)
+
+
+def _check_tolerances(tol, max_iter) -> None:
+    """``tol`` a finite number > 0 and ``max_iter`` an integer >= 1 (tol = inf would call the linear
+    answer converged; a NaN tol would never compare)."""
+    if isinstance(tol, (bool, np.bool_)) or not isinstance(tol, (int, float, np.integer, np.floating)) \
+            or not (math.isfinite(tol) and tol > 0):
+        raise ValueError(f"tol must be a finite number > 0 (the residual at which to stop), got {tol!r}")
+    if isinstance(max_iter, (bool, np.bool_)) or not isinstance(max_iter, (int, np.integer)) or max_iter < 1:
+        raise ValueError(f"max_iter must be an integer >= 1, got {max_iter!r}")
 
 
 def _initial_split(sys, X0, G, method):

@@ -14,6 +14,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from . import io
+
 __all__ = ["DATA_DIR", "appendix_a", "errata", "H13_SEA_STATE_6", "SPEEDS_KNOTS", "EQLIN_DISCREPANCY"]
 
 DATA_DIR = Path(__file__).resolve().parent.parent / "data"
@@ -30,6 +32,7 @@ EQLIN_DISCREPANCY = {"scenario1": 0.11, "scenario3": 0.35}
 
 
 def _read_csv(name: str) -> list[dict]:
+    io.check_manifest(DATA_DIR / name)
     with open(DATA_DIR / name, newline="") as fh:
         return list(csv.DictReader(line for line in fh if not line.startswith("#")))
 

@@ -86,6 +86,7 @@ class Scenario:
     wave_components: tuple = ()
 
     def __post_init__(self):
+        _check_types(self)
         if float(self.speed_knots) not in report.SPEEDS_KNOTS:
             raise ValueError(f"speed_knots must be 0 or 10 (the speeds of Appendix A's tables and of the "
                              f"hydrodynamic database), got {self.speed_knots!r}")
@@ -97,8 +98,12 @@ class Scenario:
             v = float(getattr(self, name))
             if not (math.isfinite(v) and v >= 0):
                 raise ValueError(f"{name} must be a number >= 0, got {getattr(self, name)!r}")
-        if int(self.n_time) != self.n_time or self.n_time < 64 or self.n_time % 2:
-            raise ValueError(f"n_time must be an even integer >= 64, got {self.n_time!r}")
+        if int(self.n_time) != self.n_time or self.n_time < 64 or self.n_time % 2 or self.n_time > N_TIME_MAX:
+            raise ValueError(f"n_time must be an even integer from 64 to {N_TIME_MAX} (FFT samples per period; the "
+                             f"hydrodynamic database covers 512), got {self.n_time!r}")
+        if self.h13 > seaway.H13_MAX:
+            raise ValueError(f"h13 must be at most {seaway.H13_MAX:g} m (beyond the highest seas measured, where the "
+                             f"Pierson-Moskowitz spectrum and the craft model mean nothing), got {self.h13!r}")
         if self.nfd_method not in nfd.METHODS:
             raise ValueError(f"nfd_method must be one of {', '.join(nfd.METHODS)}, got {self.nfd_method!r}")
         comps = tuple(int(c) for c in self.wave_components)
@@ -123,6 +128,37 @@ class Scenario:
         if not self.controller:
             return None
         return FinController(gain=self.gain, tau=self.tau, sample_time=self.sample_time)
+
+
+#: Most FFT samples per period a scenario may ask for (memory: the grids, H and the force work arrays).
+N_TIME_MAX = 1 << 16
+#: Largest random-phase seed: it is stored as a 64-bit netCDF attribute.
+SEED_MAX = (1 << 63) - 1
+
+
+def _check_types(scn) -> None:
+    """Every field of the right kind (by its annotation), so that a mistake names the field: a boolean
+    is not a number, 1.5 is not a seed, ``maybe`` is not a controller setting."""
+    for f in dataclasses.fields(scn):
+        v, kind = getattr(scn, f.name), str(f.type)
+        is_bool = isinstance(v, (bool, np.bool_))
+        if kind == "float" and (is_bool or not isinstance(v, (int, float, np.integer, np.floating))):
+            raise ValueError(f"{f.name} must be a number, got {v!r}")
+        if kind == "int":
+            if is_bool or not isinstance(v, (int, np.integer)):
+                raise ValueError(f"{f.name} must be an integer, got {v!r}")
+            if f.name == "seed" and not 0 <= v <= SEED_MAX:
+                raise ValueError(f"seed must be an integer from 0 to 2**63 - 1, got {v!r}")
+        if kind == "bool" and not is_bool:
+            raise ValueError(f"{f.name} must be true or false, got {v!r}")
+        if kind == "str" and not isinstance(v, str):
+            raise ValueError(f"{f.name} must be a name, got {v!r}")
+    comps = scn.wave_components
+    comps = (comps,) if isinstance(comps, (int, np.integer)) and not isinstance(comps, bool) else comps
+    if isinstance(comps, (str, bytes)) or not hasattr(comps, "__iter__") or \
+            any(isinstance(c, (bool, np.bool_)) or not isinstance(c, (int, np.integer)) for c in comps):
+        raise ValueError(f"wave_components must be wave numbers (integers, e.g. 3 or 3,5), got {scn.wave_components!r}")
+    object.__setattr__(scn, "wave_components", tuple(int(c) for c in comps))
 
 
 SCENARIOS = {

@@ -35,10 +35,28 @@ _PM_B = 97715.0        # knots^4 s^-4
 _PM_WIND = 18.82       # knots per sqrt(m), in V_w = 18.82 sqrt(H1/3 / 2)
 
 
+#: Largest significant wave height accepted, m. The Pierson-Moskowitz spectrum is a fit to fully developed
+#: seas measured up to sea state 9 (H1/3 above 14 m); the largest H1/3 ever recorded is about 19 m
+#: (North Atlantic, 2013). Beyond 20 m the formula describes no sea, and the craft model (linear waves on a
+#: hull whose axis is a few metres below the surface) none either: V_w grows without bound, the spectrum's
+#: peak slides below every band and a "sea" of H1/3 = 1e308 m comes out with waves of a few metres.
+H13_MAX = 20.0
+
+
 def _positive(name: str, value) -> float:
+    if isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be a number, got {value!r}")
     v = float(value)
     if not math.isfinite(v) or v <= 0:
         raise ValueError(f"{name} must be a positive finite number, got {value!r}")
+    return v
+
+
+def _h13(h13) -> float:
+    v = _positive("h13 (significant wave height, m)", h13)
+    if v > H13_MAX:
+        raise ValueError(f"h13 (significant wave height, m) must be at most {H13_MAX:g} m (beyond the highest seas "
+                         f"measured, where the Pierson-Moskowitz spectrum means nothing), got {h13!r}")
     return v
 
 
@@ -57,7 +75,7 @@ def wind_speed_knots(h13: float) -> float:
     h13 : float
         Significant wave height H1/3, m.
     """
-    return _PM_WIND * math.sqrt(_positive("h13 (significant wave height, m)", h13) / 2.0)
+    return _PM_WIND * math.sqrt(_h13(h13) / 2.0)
 
 
 def pierson_moskowitz(omega, h13: float):
@@ -77,9 +95,11 @@ def pierson_moskowitz(omega, h13: float):
     w = np.asarray(omega, dtype=float)
     if np.any(w < 0) or not np.all(np.isfinite(w)):
         raise ValueError("omega must be finite and >= 0 (rad/s)")
-    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
-        p = _PM_A / w**5 * np.exp(-_PM_B / (vw * w) ** 4)
-    return np.where(w > 0, p, 0.0)
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore", under="ignore"):
+        decay = _PM_B / (vw * w) ** 4
+        p = _PM_A / w**5 * np.exp(-decay)
+    # where exp(-decay) underflows the spectrum is 0, however small omega (1e-300: inf * 0 would be NaN)
+    return np.where((w > 0) & (decay < 745.0), p, 0.0)
 
 
 def encounter_frequency(omega, speed_knots: float, heading_deg: float = 180.0):
@@ -154,7 +174,12 @@ def sine_wave_amplitudes(h13: float, omega_e, speed_knots: float, heading_deg: f
         Seaway heading beta, degrees (180 = head seas).
     """
     we, d = _uniform(omega_e)
-    return 2.0 * np.sqrt(band_variance(we, d, h13, speed_knots, heading_deg))
+    m0 = band_variance(we, d, h13, speed_knots, heading_deg)
+    if not np.sum(m0) > 1e-9 * _h13(h13) ** 2 / 16.0:
+        raise ValueError(f"at speed_knots={speed_knots!r} no wave meets the craft at these encounter frequencies "
+                         f"({we[0]:.3g}-{we[-1]:.3g} rad/s map to wave frequencies where the spectrum holds less than "
+                         f"1e-9 of its variance): choose a realistic speed")
+    return 2.0 * np.sqrt(m0)
 
 
 def textbook_amplitudes(h13: float, omega_e, speed_knots: float = 0.0, heading_deg: float = 180.0):
