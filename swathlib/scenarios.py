@@ -21,6 +21,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -35,6 +36,7 @@ from .controller import FinController
 
 __all__ = ["Scenario", "SCENARIOS", "Problem", "build", "solve_nfd", "method_survey", "run", "RESULTS_DIR",
            "heave_resonance", "eqlin_discrepancy", "resonance_comparison", "load_results", "summary",
+           "verify_results", "variant_name", "scenario_for",
            "eqlin_experiment", "seed_spread", "sensitivity"]
 
 RESULTS_DIR = report.DATA_DIR / "results"
@@ -418,6 +420,12 @@ def overrides(pairs) -> dict:
         name = name.strip()
         field_name = _ALIASES.get(name, name)
         v = _parse_value(value)
+        if field_name == "wave_components" and isinstance(v, str):
+            try:
+                v = tuple(int(c) for c in v.split(",") if c.strip())
+            except ValueError:
+                raise ValueError(f"wave_components must be wave numbers separated by commas (e.g. 3,5), "
+                                 f"got {value!r}") from None
         if name == "gain_deg":
             if not isinstance(v, (int, float)) or isinstance(v, bool):
                 raise ValueError(f"gain_deg must be a number of deg/(m/s), got {value!r}")
@@ -450,27 +458,122 @@ def main_run(args) -> list[Path]:
     return written
 
 
+def _canonical_value(v) -> str:
+    """A parameter value as written in a variant's name (parsed back to the same value by :func:`overrides`)."""
+    if isinstance(v, bool):
+        return str(v).lower()
+    if isinstance(v, float):
+        return str(int(v)) if v.is_integer() and abs(v) < 1e15 else repr(v)
+    if isinstance(v, tuple):
+        return ",".join(str(c) for c in v)
+    return str(v)
+
+
+def variant_name(name: str, pairs) -> str:
+    """The result name of scenario ``name`` run with ``--set`` pairs: ``scenario1+h13=2+seed=3``.
+
+    Names sorted, the last value of a repeated name kept (as :func:`overrides` does), values in their
+    shortest exact form; :func:`scenario_for` reads it back. A variant never takes a canonical name.
+    """
+    values = {}
+    for pair in pairs:
+        key, value = pair.split("=", 1)
+        v = overrides([pair])
+        values[key.strip()] = _canonical_value(next(iter(v.values())) if key.strip() != "gain_deg"
+                                                else _parse_value(value))
+    return name + "".join(f"+{k}={v}" for k, v in sorted(values.items()))
+
+
+def scenario_for(name: str) -> Scenario:
+    """The scenario a result name stands for: ``scenario1``, or a variant ``scenario1+h13=2`` (:func:`variant_name`)."""
+    base, *pairs = re.split(r"\+(?=[A-Za-z_]\w*=)", name)
+    if base not in SCENARIOS:
+        raise ValueError(f"unknown scenario {base!r} in {name!r}: choose scenario1, scenario2 or scenario3")
+    if not pairs:
+        return SCENARIOS[base]
+    return dataclasses.replace(SCENARIOS[base].replace(**overrides(pairs)), name=name)
+
+
+def _input_differences(ds: xr.Dataset, scn: Scenario) -> list[str]:
+    """How the inputs stored in a result differ from the scenario's (empty if they are the same)."""
+    try:
+        stored = json.loads(ds.attrs["inputs"])
+    except (KeyError, TypeError, ValueError):
+        return ["it has no readable 'inputs' attribute"]
+    out = []
+    if ds.attrs.get("scenario") != scn.name:
+        out.append(f"scenario is {ds.attrs.get('scenario')!r}, not {scn.name!r}")
+    for f in dataclasses.fields(Scenario):
+        if f.name == "name":
+            continue
+        want = getattr(scn, f.name)
+        have = stored.get(f.name, f.default)      # a file older than a parameter has its default
+        same = (tuple(have) == tuple(want) if isinstance(want, tuple) and isinstance(have, (list, tuple))
+                else have == want or isinstance(want, float) and isinstance(have, (int, float))
+                and not isinstance(have, bool) and math.isclose(have, want, rel_tol=1e-12, abs_tol=0))
+        if not same:
+            out.append(f"{f.name}={have!r} where {scn.name} has {want!r}")
+    return out
+
+
+#: Results already checked in this process: (path, sha256, rtol) -> True (the book loads a file once per chapter).
+_VERIFIED: dict = {}
+
+
+def verify_results(ds: xr.Dataset, name: str, path=None, *, rtol: float = 1e-6, phase_atol: float = 1e-6) -> None:
+    """Raise :class:`swathlib.io.DataFileError` unless ``ds`` is what the code computes for ``name`` now.
+
+    1. Its inputs are the scenario's (a file written with ``--set h13=5`` is not ``scenario1``; the
+       message lists what differs).
+    2. :func:`run` is repeated (NFD with the method survey, time domain, both equivalent
+       linearizations: 1-4 s a scenario) and :func:`swathlib.io.differences` compares every variable,
+       coordinate and attribute, so quantities added to :func:`run` are checked too. NaN must be
+       where the fresh result has NaN (phase off the wave bins, the linear program under the controller).
+
+    Tolerances: ``rtol`` of each variable's largest value, ``phase_atol`` rad for phases. The fresh run
+    repeats the same deterministic arithmetic, so the two differ only by floating-point summation order
+    (BLAS threads, FFT plans), about 1e-12 relative, amplified at most by the iterative solvers'
+    convergence (NFD residual 1e-8 of the response): 1e-6 leaves that margin and still catches any
+    change a figure or a printed digit of the book could show.
+    """
+    where = path or name
+    scn = scenario_for(name)
+    base, *pairs = re.split(r"\+(?=[A-Za-z_]\w*=)", name)
+    again = f"`python -m swathlib run {base}{''.join(' --set ' + p for p in pairs)}`"
+    diffs = _input_differences(ds, scn)
+    if diffs:
+        raise io.DataFileError(f"{where} is not {name}: its inputs differ ({'; '.join(diffs)}); load it under its own "
+                               f"name or regenerate it with {again}")
+    try:
+        td_tol = float(json.loads(ds.attrs["inputs"]).get("td_tol", 1e-4))
+    except (TypeError, ValueError):
+        td_tol = 1e-4
+    fresh = run(scn, td_tol=td_tol)
+    diffs = io.differences(ds, fresh, rtol=rtol, phase_atol=phase_atol)
+    if diffs:
+        more = f" (and {len(diffs) - 1} more: {', '.join(d.split(' ')[0] for d in diffs[1:6])})" if len(diffs) > 1 else ""
+        raise io.DataFileError(f"{where} does not match a fresh computation of {name}: {diffs[0]}{more}; regenerate "
+                               f"it with {again}")
+
+
 def load_results(name: str, directory=None, *, check: bool = True, rtol: float = 1e-6) -> xr.Dataset:
     """A stored scenario result (``data/results/<name>.nc``), checked against the code.
 
-    With ``check`` the scenario is rebuilt from its stored parameters and solved again with NFD (a
-    few tens of milliseconds); if the stored NFD amplitudes differ by more than ``rtol`` the file
-    is stale and a clear error says how to regenerate it. The book loads its results this way.
+    ``name`` is a scenario (``scenario1``) or a variant written by ``run --set`` (``scenario1+h13=2``).
+    The file must be readable and, if shipped, match ``data/MANIFEST.sha256``; with ``check`` it must
+    also be what the code computes now (:func:`verify_results`: the inputs are the named scenario's and
+    every variable and attribute agrees with a fresh :func:`run`, 1-4 s). The book loads its results
+    this way; a file checked once in a process is not checked again unless its bytes change.
     """
     path = Path(directory or RESULTS_DIR) / f"{name}.nc"
     if not path.exists():
         raise FileNotFoundError(f"{path} is missing: run `python -m swathlib run all` to write it")
     ds = io.read(path)
     if check:
-        stored = json.loads(ds.attrs["inputs"])
-        fields = {f.name for f in dataclasses.fields(Scenario)}
-        scn = Scenario(**{k: v for k, v in stored.items() if k in fields})
-        X = solve_nfd(build(scn)).X
-        ref = ds.amplitude.sel(simulation="nfd").transpose("omega", "dof").values
-        err = float(np.max(np.abs(np.abs(X) - ref)) / np.max(ref))
-        if err > rtol:
-            raise ValueError(f"{path} does not match the code (NFD amplitudes differ by {err:.2g} of the peak): "
-                             "regenerate it with `python -m swathlib run all`")
+        key = (str(path.resolve()), io.sha256(path), rtol)
+        if key not in _VERIFIED:
+            verify_results(ds, name, path, rtol=rtol)
+            _VERIFIED[key] = True
     return ds
 
 

@@ -50,7 +50,7 @@ import pandas as pd
 import xarray as xr
 
 from . import craft as craft_mod
-from . import forces, hydro, io, linear, nfd, report, scenarios, seaway, spectral
+from . import eqlin, forces, hydro, io, linear, nfd, report, scenarios, seaway, spectral
 from .constants import KNOT
 from .controller import FinController
 
@@ -467,11 +467,12 @@ def _seed1_discrepancy(name: str) -> float:
     return scenarios.resonance_comparison(scenarios.build(name))["discrepancy"]
 
 
-def ensemble_realization(ds: xr.Dataset, name: str, r: int) -> scenarios.Problem:
-    """The problem of realisation ``r`` of scenario ``name`` in an ensembles dataset (for checks)."""
-    phases = seaway.random_phases(scenarios.build(name).amplitude.size,
+def ensemble_realization(ds: xr.Dataset, name: str, r: int, base: scenarios.Problem | None = None) -> scenarios.Problem:
+    """The problem of realisation ``r`` of scenario ``name`` in an ensembles dataset (for checks);
+    ``base``: the scenario's problem if already built (it is not changed)."""
+    base = dataclasses.replace(base) if base is not None else scenarios.build(name)
+    phases = seaway.random_phases(base.amplitude.size,
                                   np.random.default_rng(int(ds.attrs["phase_generator_seed"])), size=r + 1)[r]
-    base = scenarios.build(name)
     we = base.table.omega_e.values
     loads = np.stack([base.table.force_amplitude.values, base.table.moment_amplitude.values], -1)
     lph = np.stack([base.table.force_phase.values, base.table.moment_phase.values], -1)
@@ -503,11 +504,17 @@ def sweep_timing(n_h13=4, n_speeds=5, n_seeds=100, workers=(1, 2), scheduler="pr
     return out
 
 
-def load(name: str, directory=None, *, check: bool = True, rtol: float = 1e-6) -> xr.Dataset:
+def load(name: str, directory=None, *, check: bool = True, rtol: float = 1e-6, sample: int = 4,
+         sample_seed: int | None = None) -> xr.Dataset:
     """A stored study (``"convergence_map"`` or ``"ensembles"``), checked against direct calls.
 
-    With ``check``, two points (the first and last of the map; realisations 0 and 1 of scenario 3)
-    are solved again; a mismatch means the file is stale (regenerate: ``python -m swathlib.study``).
+    With ``check``: every point is checked for consistency (no NaN where a number belongs, integer
+    flags, each ensemble discrepancy, resonance and significant amplitude recomputed from the stored
+    amplitudes), and the first and last points plus ``sample`` points drawn at random (the map) or
+    ``sample`` realisations of each scenario are solved again and compared (``rtol``; iterations
+    and convergence exactly). The draw is seeded with ``sample_seed`` (a fresh one by default); the
+    seed is printed in the error, so that a mismatch can be reproduced. A mismatch raises
+    :class:`swathlib.io.DataFileError` (regenerate: ``python -m swathlib.study``).
     """
     path = Path(directory or scenarios.RESULTS_DIR) / f"{name}.nc"
     if not path.exists():
@@ -515,26 +522,111 @@ def load(name: str, directory=None, *, check: bool = True, rtol: float = 1e-6) -
     ds = io.read(path)
     if not check:
         return ds
-    if name == "convergence_map":
-        for idx in (0, -1):
-            pt = {k: float(ds[k].values[idx]) for k in ("h13", "speed_knots", "gain", "drag_scale")}
-            r = solve_point(pt["speed_knots"], pt["h13"], pt["gain"], pt["drag_scale"], methods=("anderson",),
-                            n_time=int(ds.attrs["n_time"]), tol=float(ds.attrs["nfd_tol"]),
-                            max_iter=int(ds.attrs["max_iter"]))
-            stored = ds.sel(nfd_method="anderson", **pt)
-            if (int(stored.converged) != int(r["anderson"]["converged"])
-                    or int(stored.iterations) != r["anderson"]["iterations"]
-                    or not math.isclose(float(stored.loop_gain), r["loop_gain"], rel_tol=rtol)):
-                raise ValueError(f"{path} does not match the code at {pt}: regenerate it with `python -m swathlib.study`")
-    else:
-        for r in (0, 1):
-            p = ensemble_realization(ds, "scenario3", r)
-            X = scenarios.solve_nfd(p).X
-            ref = ds.amplitude.sel(scenario="scenario3", simulation="nfd", realization=r).values[:X.shape[0]]
-            if np.max(np.abs(np.abs(X) - ref)) > 1e-5 * np.max(ref):
-                raise ValueError(f"{path} does not match the code (realisation {r}): "
-                                 "regenerate it with `python -m swathlib.study`")
+    seed = int(sample_seed) if sample_seed is not None else int(np.random.SeedSequence().entropy % (1 << 31))
+    rng = np.random.default_rng(seed)
+    try:
+        if name == "convergence_map":
+            _check_map(ds, rng, rtol, sample)
+        elif name == "ensembles":
+            _check_ensembles(ds, rng, rtol, sample)
+        else:
+            raise ValueError(f"unknown study {name!r}: choose convergence_map or ensembles")
+    except _Mismatch as exc:
+        raise io.DataFileError(f"{path} does not match the code: {exc} (checked with sample_seed={seed}); "
+                               "regenerate it with `python -m swathlib.study`") from None
     return ds
+
+
+class _Mismatch(Exception):
+    """A stored study point that is not what the code computes (internal to :func:`load`)."""
+
+
+def _check_map(ds: xr.Dataset, rng, rtol: float, sample: int) -> None:
+    axes = [d for d in ds.converged.dims if d != "nfd_method"]
+    conv, its = ds.converged.values, ds.iterations.values
+    if not np.all(np.isin(conv, (0, 1))):
+        raise _Mismatch("converged holds values other than 0 and 1")
+    if np.any(its < 0) or np.any(its > int(ds.attrs["max_iter"])):
+        raise _Mismatch(f"iterations outside 0..max_iter={ds.attrs['max_iter']}")
+    if not np.all(np.isfinite(ds.loop_gain.values)):
+        raise _Mismatch("loop_gain holds NaN or infinite values")
+    any_conv = conv.any(axis=0)
+    if np.any(np.isnan(ds.loop_gain_solution.values) == any_conv):
+        raise _Mismatch("loop_gain_solution is NaN where a method converged, or a number where none did")
+    shape = tuple(ds.sizes[d] for d in axes)
+    n = int(np.prod(shape))
+    picks = [0, n - 1, *rng.choice(n, size=min(sample, n), replace=False).tolist()]
+    for flat in dict.fromkeys(picks):
+        idx = np.unravel_index(flat, shape)
+        pt = {d: float(ds[d].values[i]) for d, i in zip(axes, idx)}
+        fresh = _map_point(pt["h13"], pt["speed_knots"], pt["gain"], pt["drag_scale"], n_time=int(ds.attrs["n_time"]),
+                           tol=float(ds.attrs["nfd_tol"]), max_iter=int(ds.attrs["max_iter"]))
+        stored = ds.sel(**pt)
+        for m in nfd.METHODS:
+            for k in ("converged", "iterations"):
+                a, b = int(stored[k].sel(nfd_method=m)), int(fresh[f"{m}_{k}"])
+                if a != b:
+                    raise _Mismatch(f"{k} of {m} at {pt} is {a}, the code gives {b}")
+        for k in ("loop_gain", "loop_gain_solution"):
+            a, b = float(stored[k]), float(fresh[k])
+            if math.isnan(a) != math.isnan(b) or not math.isnan(a) and not math.isclose(a, b, rel_tol=rtol):
+                raise _Mismatch(f"{k} at {pt} is {a:.6g}, the code gives {b:.6g}")
+
+
+def _check_ensembles(ds: xr.Dataset, rng, rtol: float, sample: int) -> None:
+    # amplitude is stored as float32: 7 digits, so 1e-5 of the largest value
+    amp_rtol = max(rtol, 1e-5)
+    if int(ds.attrs.get("n_realizations", -1)) != ds.sizes["realization"]:
+        raise _Mismatch(f"n_realizations={ds.attrs.get('n_realizations')} but {ds.sizes['realization']} realisations")
+    craft, hydro_ds = _inputs()
+    for name in ds.scenario.values:
+        name = str(name)
+        base = scenarios.build(name, craft=craft, hydro_ds=hydro_ds)
+        nb, bins = base.grid.n_bins, np.flatnonzero(np.abs(base.wave) > 0)
+        one = ds.sel(scenario=name)
+        if not np.allclose(one.omega.values[:nb], base.grid.omega, rtol=1e-12, atol=0):
+            raise _Mismatch(f"omega of {name} is not the scenario's grid")
+        a_nfd = one.amplitude.sel(simulation="nfd").values[:, :nb].astype(float)
+        a_el = one.amplitude.sel(simulation="equivalent_linearization").values[:, :nb].astype(float)
+        if not np.all(np.isfinite(a_nfd)) or (not base.scenario.controller and not np.all(np.isfinite(a_el))):
+            raise _Mismatch(f"amplitude of {name} holds NaN where the code gives numbers")
+        k = bins[np.argmax(a_nfd[:, bins, 0], axis=1)]
+        hro = one.heave_resonance_omega.values
+        if not np.allclose(hro, base.grid.omega[k], rtol=0, atol=1e-12):
+            r = int(np.flatnonzero(~np.isclose(hro, base.grid.omega[k], rtol=0, atol=1e-12))[0])
+            raise _Mismatch(f"heave_resonance_omega of {name}, realisation {r}, is not the bin of largest NFD heave")
+        rr = np.arange(a_nfd.shape[0])
+        disc = np.abs(a_el[rr, k, 0] - a_nfd[rr, k, 0]) / a_nfd[rr, k, 0]
+        stored = one.discrepancy.values
+        if not np.allclose(stored, disc, rtol=amp_rtol * 10, atol=amp_rtol, equal_nan=True) or \
+                np.any(np.isnan(stored) != np.isnan(disc)):
+            raise _Mismatch(f"discrepancy of {name} does not follow from its amplitudes")
+        for sim, a in (("nfd", a_nfd), ("equivalent_linearization", a_el)):
+            sig = 2.0 * np.sqrt(0.5 * np.sum(a[:, 1:] ** 2, axis=1))
+            got = one.significant_amplitude.sel(simulation=sim).values
+            if not np.allclose(got, sig, rtol=amp_rtol * 10, atol=0, equal_nan=True):
+                raise _Mismatch(f"significant_amplitude ({sim}) of {name} does not follow from its amplitudes")
+        want = report.EQLIN_DISCREPANCY.get(name, np.nan)
+        got = float(one.report_discrepancy)
+        if not (got == want or math.isnan(got) and math.isnan(want)):
+            raise _Mismatch(f"report_discrepancy of {name} is {got}, the report's is {want}")
+        s1, s1_code = float(one.seed1_discrepancy), scenarios.resonance_comparison(base)["discrepancy"]
+        if math.isnan(s1) != math.isnan(s1_code) or not math.isnan(s1) and not math.isclose(s1, s1_code, rel_tol=1e-6):
+            raise _Mismatch(f"seed1_discrepancy of {name} is {s1:.6g}, the code gives {s1_code:.6g}")
+        n = ds.sizes["realization"]
+        for r in dict.fromkeys([0, *rng.choice(n, size=min(sample, n), replace=False).tolist()]):
+            p = ensemble_realization(ds, name, int(r), base)
+            X = scenarios.solve_nfd(p).X
+            fresh = {"nfd": np.abs(X)}
+            if not base.scenario.controller:
+                fresh["equivalent_linearization"] = np.abs(eqlin.solve_model(p.coefficients, p.grid, p.f_ext, p.force,
+                                                                           method="describing_function").X)
+            for sim, f in fresh.items():
+                a = one.amplitude.sel(simulation=sim, realization=r).values[:nb]
+                err = float(np.max(np.abs(a - f)) / np.max(f))
+                if not err <= amp_rtol:
+                    raise _Mismatch(f"amplitude ({sim}) of {name}, realisation {r}, is off by {err:.2g} of its "
+                                    f"largest value (tolerance {amp_rtol:g})")
 
 
 def main(argv=None) -> int:
