@@ -304,10 +304,10 @@ MANIFEST_PATH = DATA_DIR / "MANIFEST.sha256"
 REGENERATE = {
     "swath6a_hydro.nc": "python -m swathlib hydro",
     "results/scenario": "python -m swathlib run all",
-    "results/convergence_map.nc": "python -m swathlib.study",
-    "results/ensembles.nc": "python -m swathlib.study",
-    "swath6a.toml": "python -m swathlib.fitting",
-    "craft_fit.json": "python -m swathlib.fitting",
+    "results/convergence_map.nc": "python -m swathlib study",
+    "results/ensembles.nc": "python -m swathlib study",
+    "swath6a.toml": "python -m swathlib fit",
+    "craft_fit.json": "python -m swathlib fit",
     "appendix_a": "git checkout -- data/{name} (transcribed from the report)",
     "report_departures.csv": "git checkout -- data/{name} (written by hand)",
 }

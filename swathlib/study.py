@@ -31,7 +31,7 @@ second with *ensembles*; both are built on one point-problem builder and one swe
 * :func:`ensembles` -- the scenarios' headline results over many random-phase realisations, the
   NFD solves batched through the solver's leading batch axis.
 
-``python -m swathlib.study`` (or :func:`main`) writes ``data/results/convergence_map.nc`` and
+``python -m swathlib study`` writes ``data/results/convergence_map.nc`` and
 ``data/results/ensembles.nc``; the book (chapter 12) loads them with :func:`load`, which re-solves
 a couple of points to check that the files match the code.
 """
@@ -39,7 +39,6 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import json
 import logging
 import math
 import time
@@ -56,7 +55,7 @@ from .controller import FinController
 
 __all__ = ["build_point", "solve_point", "convergence_map", "predicted_fixed_point", "sweep",
            "ensembles", "ensemble_realization", "seed_point", "sweep_timing", "loop_gain_at", "significant_amplitude",
-           "load", "main", "GAMMA", "MAP_AXES"]
+           "load", "GAMMA", "MAP_AXES"]
 
 log = logging.getLogger(__name__)
 
@@ -514,11 +513,11 @@ def load(name: str, directory=None, *, check: bool = True, rtol: float = 1e-6, s
     ``sample`` realisations of each scenario are solved again and compared (``rtol``; iterations
     and convergence exactly). The draw is seeded with ``sample_seed`` (a fresh one by default); the
     seed is printed in the error, so that a mismatch can be reproduced. A mismatch raises
-    :class:`swathlib.io.DataFileError` (regenerate: ``python -m swathlib.study``).
+    :class:`swathlib.io.DataFileError` (regenerate: ``python -m swathlib study``).
     """
     path = Path(directory or scenarios.RESULTS_DIR) / f"{name}.nc"
     if not path.exists():
-        raise FileNotFoundError(f"{path} is missing: run `python -m swathlib.study` to write it")
+        raise FileNotFoundError(f"{path} is missing: run `python -m swathlib study` to write it")
     ds = io.read(path)
     if not check:
         return ds
@@ -533,7 +532,7 @@ def load(name: str, directory=None, *, check: bool = True, rtol: float = 1e-6, s
             raise ValueError(f"unknown study {name!r}: choose convergence_map or ensembles")
     except _Mismatch as exc:
         raise io.DataFileError(f"{path} does not match the code: {exc} (checked with sample_seed={seed}); "
-                               "regenerate it with `python -m swathlib.study`") from None
+                               "regenerate it with `python -m swathlib study`") from None
     return ds
 
 
@@ -629,45 +628,6 @@ def _check_ensembles(ds: xr.Dataset, rng, rtol: float, sample: int) -> None:
                                     f"largest value (tolerance {amp_rtol:g})")
 
 
-def main(argv=None) -> int:
-    """``python -m swathlib.study [--out DIR] [--no-sweep-timing]``: write the convergence map and the ensembles
-    (and time a 2,000-solve sweep with 1 and 2 workers, stored in the ensembles' attributes)."""
-    import argparse
-
-    ap = argparse.ArgumentParser(prog="python -m swathlib.study", description=main.__doc__)
-    ap.add_argument("--out", default=None)
-    ap.add_argument("--no-sweep-timing", action="store_true")
-    args = ap.parse_args(argv)
-    out = Path(args.out) if args.out else scenarios.RESULTS_DIR
-    t0 = time.perf_counter()
-    cmap = convergence_map()
-    print(f"convergence map: {cmap.sizes} in {time.perf_counter() - t0:.1f} s")
-    t0 = time.perf_counter()
-    ens = ensembles()
-    print(f"ensembles: {ens.sizes['realization']} realisations x {ens.sizes['scenario']} scenarios "
-          f"in {time.perf_counter() - t0:.1f} s; NFD batch seconds {ens.nfd_batch_seconds.values.round(2)}")
-    if not args.no_sweep_timing:
-        st = sweep_timing()
-        for w, s in zip(st.workers.values, st.sweep_seconds.values):
-            print(f"sweep of {st.attrs['n_solves']} solves with {w} worker(s): {s:.1f} s")
-        ens.attrs.update(sweep_n_solves=st.attrs["n_solves"], sweep_scheduler=st.attrs["scheduler"],
-                         sweep_workers=json.dumps([int(w) for w in st.workers.values]),
-                         sweep_seconds=json.dumps([float(s) for s in st.sweep_seconds.values]))
-    elif (out / ENSEMBLE_FILE).exists():        # keep the previous timing (the book shows it)
-        old = io.read(out / ENSEMBLE_FILE).attrs
-        ens.attrs.update({k: old[k] for k in ("sweep_n_solves", "sweep_scheduler", "sweep_workers",
-                                              "sweep_seconds") if k in old})
-    print(io.write(cmap, out / MAP_FILE))
-    print(io.write(ens, out / ENSEMBLE_FILE))
-    return 0
-
-
-if __name__ == "__main__":
-    from swathlib.study import main as _main   # the module's own functions, picklable by the workers
-
-    raise SystemExit(_main())
-
-
 #: Points beyond the convergence map, chosen to break the methods (sea, drag or gain far past the report's).
 STRESS_POINTS = (
     dict(speed_knots=0.0, h13=15.0, gain=0.0, drag_scale=100.0),
@@ -692,3 +652,7 @@ def stress_points(points=STRESS_POINTS, max_iter: int = 200) -> pd.DataFrame:
             row[m] = r[m]["iterations"] if r[m]["converged"] else f"failed at {r[m]['iterations']}"
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+if __name__ == "__main__":   # shim: `python -m swathlib.study` is `python -m swathlib study`
+    import runpy, sys; sys.argv[1:1] = ["study"]; runpy.run_module("swathlib", run_name="__main__")
