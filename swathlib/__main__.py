@@ -30,6 +30,55 @@ class UserError(Exception):
 
 # ------------------------------------------------------------------------------------------- run
 
+def _out_folder(text, default: Path) -> Path:
+    """``--out`` as a folder that can be written, checked before any computation (default ``default``)."""
+    if text is None:
+        return default
+    if not str(text).strip():
+        raise UserError("--out is empty: give a folder, or leave --out out to write to data/results")
+    path = Path(text)
+    if path.exists() and not path.is_dir():
+        raise UserError(f"--out {text} is a file: --out takes a folder")
+    _writable(path, "--out")
+    return path
+
+
+def _out_file(path: Path, option: str = "the result") -> Path:
+    """A file to be written: not a folder, under a writable folder; checked before any computation."""
+    if not str(path).strip() or str(path).endswith(("/", "\\")):
+        raise UserError(f"{option} {str(path)!r} is not a file name: give a path such as data/swath6a_hydro.nc")
+    path = Path(path)
+    if path.is_dir():
+        raise UserError(f"{option} {path} is a folder, not a file: remove or rename it, or choose another --out")
+    _writable(path.parent, option)
+    return path
+
+
+def _writable(folder: Path, option: str) -> None:
+    """``folder`` (or the part of it that exists) is a folder this process may write into."""
+    import os
+
+    existing = folder
+    while not existing.exists():
+        if existing.parent == existing:
+            break
+        existing = existing.parent
+    if not existing.is_dir():
+        raise UserError(f"{option} {folder}: {existing} is a file, not a folder")
+    if not os.access(existing, os.W_OK | os.X_OK):
+        why = "a read-only file system" if _read_only(existing) else "not writable by you"
+        raise UserError(f"{option} {folder} cannot be written: {existing} is {why}")
+
+
+def _read_only(path: Path) -> bool:
+    import os
+
+    try:
+        return bool(os.statvfs(path).f_flag & os.ST_RDONLY)
+    except OSError:
+        return False
+
+
 def _cmd_run(args):
     import numpy as np
 
@@ -39,13 +88,16 @@ def _cmd_run(args):
     unknown = [n for n in names if n not in scenarios.SCENARIOS]
     if unknown:
         raise UserError(f"unknown scenario {unknown[0]!r}: choose scenario1, scenario2, scenario3 or all")
-    changes = scenarios.overrides(args.set)
-    chosen = [scenarios.SCENARIOS[n].replace(**changes) for n in names]   # validate every override first
-    out_dir = Path(args.out) if args.out else scenarios.RESULTS_DIR
+    # a variant (--set) is named after its changes and never takes a canonical scenarioN.nc name
+    chosen = [scenarios.scenario_for(scenarios.variant_name(n, args.set)) for n in names]   # validates --set
+    out_dir = _out_folder(args.out, scenarios.RESULTS_DIR)
+    targets = [_out_file(out_dir / f"{scn.name}.nc") for scn in chosen]
     craft_desc, hydro_ds = craft.load(), hydro.load()
     for scn in chosen:
+        scenarios.build(scn, craft=craft_desc, hydro_ds=hydro_ds)    # grid, database range, memory: before solving
+    for scn, target in zip(chosen, targets):
         ds = scenarios.run(scn, craft=craft_desc, hydro_ds=hydro_ds)
-        path = io.write(ds, out_dir / f"{scn.name}.nc")
+        path = io.write(ds, target)
         eq = ds.attrs["eqlin_discrepancy_heave_resonance"]
         eq_text = ("not run (it cannot take the controller)" if np.isnan(eq)
                    else f"off by {100 * eq:.1f} % at heave resonance")
@@ -102,7 +154,8 @@ def _cmd_bench(args):
 def _cmd_hydro(args):
     from . import hydro
 
-    path = hydro.build_database(out=args.out, coarse=args.coarse, progress=not args.quiet)
+    out = _out_file(args.out, "--out") if args.out is not None else None    # before the 1-5 minute solve
+    path = hydro.build_database(out=out, coarse=args.coarse, progress=not args.quiet)
     print(f"wrote {path}")
 
 
@@ -255,15 +308,31 @@ def main(argv=None) -> int:
         args = parser.parse_args(argv)
     except SystemExit as exc:          # argparse has printed its one-line usage error
         return int(exc.code or 0)
+    from .nfd import ConvergenceError
+
     try:
         args.func(args)
-    except (UserError, ValueError, FileNotFoundError) as exc:
-        print(f"swathlib {args.command}: error: {exc}", file=sys.stderr)
+    except ConvergenceError as exc:
+        print(f"swathlib {args.command}: error: {_one_line(exc)}; no file was written. Try a milder case (smaller "
+              f"drag_scale, h13 or gain)",
+              file=sys.stderr)
+        return 2
+    except (UserError, ValueError, OSError) as exc:     # OSError: swathlib.io.WriteError, a missing file
+        print(f"swathlib {args.command}: error: {_one_line(exc)}", file=sys.stderr)
+        return 2
+    except MemoryError:
+        print(f"swathlib {args.command}: error: not enough memory for this case (smaller n or fewer waves)",
+              file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("swathlib: interrupted", file=sys.stderr)
         return 130
     return 0
+
+
+def _one_line(exc: BaseException) -> str:
+    text = " ".join(str(exc).split())
+    return text or type(exc).__name__
 
 
 if __name__ == "__main__":

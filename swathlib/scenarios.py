@@ -260,13 +260,16 @@ def solve_nfd(problem: Problem, method: str | None = None, **kwargs) -> nfd.NFDR
     if method is not None:
         return nfd.solve(problem.grid.omega, problem.H, problem.f_ext, problem.force, method=method, **kwargs)
     first = problem.scenario.nfd_method
-    error = None
+    errors = []
     for m in (first, *(m for m in FALLBACK_METHODS if m != first)):
         try:
             return nfd.solve(problem.grid.omega, problem.H, problem.f_ext, problem.force, method=m, **kwargs)
         except nfd.ConvergenceError as exc:
-            error = exc
-    raise error
+            errors.append(exc)
+    last = errors[-1]
+    tried = ", ".join(f"{e.method} at iteration {e.iteration} (residual {e.residual:.2e})" for e in errors)
+    raise nfd.ConvergenceError(last.method, last.iteration, last.residual,
+                               f"{last.reason}; every method failed: {tried}", last.residuals)
 
 
 def method_survey(problem: Problem, methods=nfd.METHODS, tol: float = 1e-8) -> dict:
@@ -458,6 +461,7 @@ def variant_name(name: str, pairs) -> str:
     Names sorted, the last value of a repeated name kept (as :func:`overrides` does), values in their
     shortest exact form; :func:`scenario_for` reads it back. A variant never takes a canonical name.
     """
+    overrides(pairs)                     # NAME=VALUE, each value parsed (clear errors)
     values = {}
     for pair in pairs:
         key, value = pair.split("=", 1)
