@@ -179,8 +179,9 @@ def write(ds: xr.Dataset, path, *, manifest: bool | None = None) -> Path:
             os.replace(tmp, path)
     except _Signal as sig:
         _unlink(tmp)
-        sig.pass_on()
-        raise
+        sig.pass_on()                     # KeyboardInterrupt, death by SIGTERM, or the caller's own handler
+        raise WriteError(f"{path}: the write was interrupted by {signal.Signals(sig.signum).name}; nothing was "
+                         f"written{' and the previous file is intact' if path.exists() else ''}") from None
     except BaseException as exc:
         _unlink(tmp)
         if isinstance(exc, OSError) and not isinstance(exc, WriteError):
@@ -284,13 +285,37 @@ def read(path) -> xr.Dataset:
         raise DataFileError(f"{path} is a folder, not a netCDF file{_regenerate_hint(path)}")
     check_manifest(path)
     try:
+        _check_hdf5(path)              # h5py fails cleanly where a half-opened h5netcdf.File would print at exit
         with xr.open_dataset(path, engine="h5netcdf") as ds:
             return _merge_complex(ds.load())
     except Exception as exc:
         reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         if "(" in reason and reason.startswith("Unable to"):
             reason = reason[reason.index("(") + 1:].rstrip(")")      # h5py: "Unable to open file (why)"
-        raise DataFileError(f"{path}: not a readable netCDF file ({reason[:160]}){_regenerate_hint(path)}") from None
+    _collect_quietly()
+    raise DataFileError(f"{path}: not a readable netCDF file ({reason[:160]}){_regenerate_hint(path)}")
+
+
+def _check_hdf5(path) -> None:
+    """Open the file with h5py and visit every object (raises on an empty, truncated or corrupt file)."""
+    import h5py
+
+    with h5py.File(path, "r") as fh:
+        fh.visititems(lambda name, obj: None)
+
+
+def _collect_quietly() -> None:
+    """Collect the half-opened file objects a failed open leaves (h5netcdf's ``File.__del__`` would print
+    a traceback to standard error later, after the one-line error)."""
+    import gc
+    import sys
+
+    hook = sys.unraisablehook
+    sys.unraisablehook = lambda unraisable: None
+    try:
+        gc.collect()
+    finally:
+        sys.unraisablehook = hook
 
 
 # ---------------------------------------------------------------------------------------------

@@ -102,5 +102,5 @@ def test_bad_run_is_one_line_and_writes_nothing(tmp_path, args, says):
 def test_run_writes_a_plain_netcdf(tmp_path):
     r = _cli("run", "scenario3", "--out", str(tmp_path), "--set", "seed=3")
     assert r.returncode == 0, r.stderr
-    with xr.open_dataset(tmp_path / "scenario3.nc") as ds:
+    with xr.open_dataset(tmp_path / "scenario3+seed=3.nc") as ds:     # a variant never takes the canonical name
         assert ds.attrs["phase_seed"] == 3
