@@ -68,6 +68,32 @@ def _writable(folder: Path, option: str) -> None:
     if not os.access(existing, os.W_OK | os.X_OK):
         why = "a read-only file system" if _read_only(existing) else "not writable by you"
         raise UserError(f"{option} {folder} cannot be written: {existing} is {why}")
+    _probe(folder, existing, option)
+
+
+def _probe(folder: Path, existing: Path, option: str) -> None:
+    """Create the missing folders and a file in ``folder``, then remove them all: what write will do, tried
+    now (root passes os.access everywhere; /proc and full or special file systems refuse anyway)."""
+    import os
+    import tempfile
+
+    created = []
+    try:
+        for p in reversed([folder, *folder.parents]):
+            if not p.exists():
+                p.mkdir()
+                created.append(p)
+        fd, name = tempfile.mkstemp(prefix=".swathlib-probe.", dir=folder)
+        os.close(fd)
+        os.unlink(name)
+    except OSError as exc:
+        raise UserError(f"{option} {folder} cannot be written ({exc.strerror or exc})") from None
+    finally:
+        for p in reversed(created):
+            try:
+                p.rmdir()
+            except OSError:
+                pass
 
 
 def _read_only(path: Path) -> bool:
