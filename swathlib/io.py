@@ -153,7 +153,9 @@ def write(ds: xr.Dataset, path, *, manifest: bool | None = None) -> Path:
     with the temporary file removed and any previous file intact; so do SIGINT and SIGTERM during
     the write (the signal is then passed on: KeyboardInterrupt, or death by SIGTERM).
     ``manifest``: whether to record the new file's sha256 in :data:`MANIFEST_PATH` (a shipped data
-    file regenerated on purpose, :func:`update_manifest`); by default, when the file is already listed.
+    file regenerated on purpose, :func:`update_manifest`); by default, for every file under data/ except
+    variants (names with ``+``, written by ``run --set``), so that regenerating a shipped file, or
+    writing a new one, keeps the manifest true.
     """
     path = Path(path)
     try:
@@ -188,8 +190,8 @@ def write(ds: xr.Dataset, path, *, manifest: bool | None = None) -> Path:
             raise WriteError(f"{path}: could not be written ({_os_reason(exc)}); nothing was left behind"
                              f"{' and the previous file is intact' if path.exists() else ''}") from None
         raise
-    if manifest or manifest is None:
-        update_manifest(path, only_listed=manifest is None)
+    if manifest or (manifest is None and _manifest_key(path) is not None and "+" not in path.name):
+        update_manifest(path)
     return path
 
 
@@ -409,6 +411,24 @@ def update_manifest(*paths, only_listed: bool = False) -> Path:
     itself for a file already listed). Paths outside data/ are an error, or, with ``only_listed``,
     ignored together with files the manifest does not list yet.
     """
+    with _manifest_lock():
+        return _update_manifest(paths, only_listed)
+
+
+@contextmanager
+def _manifest_lock():
+    """One writer of the manifest at a time (``run all`` and ``study`` may regenerate files together)."""
+    import fcntl
+
+    with open(MANIFEST_PATH.parent / ".MANIFEST.lock", "a") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
+
+
+def _update_manifest(paths, only_listed: bool) -> Path:
     entries = _read_manifest()
     changed = False
     for p in paths:

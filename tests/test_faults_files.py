@@ -145,10 +145,11 @@ def test_a_deliberate_regeneration_updates_the_manifest(shipped):
     assert after != before and after == io.sha256(path)
     assert io.read(path).attrs["note"] == "regenerated"
     new = shipped / "results" / "new_study.nc"
-    io.write(ds, new)                                     # not listed: not recorded unless asked
-    assert "results/new_study.nc" not in io._read_manifest()
-    io.write(ds, new, manifest=True)
+    io.write(ds, new)                                     # a new file under data/ is recorded too
     assert io._read_manifest()["results/new_study.nc"] == io.sha256(new)
+    io.write(ds, shipped / "results" / "scenario3+seed=2.nc")     # a variant (run --set) is not shipped
+    io.write(ds, shipped / "results" / "scratch.nc", manifest=False)
+    assert not {"results/scenario3+seed=2.nc", "results/scratch.nc"} & set(io._read_manifest())
 
 
 def test_files_outside_data_are_not_checked(tmp_path):
