@@ -194,6 +194,8 @@ def _cmd_fit(args):
 
     if args.max_evaluations < 1 or args.polish_evaluations < 0:
         raise UserError("--max-evaluations must be at least 1 and --polish-evaluations at least 0")
+    if args.out is not None:
+        _out_file(args.out, "--out")                   # before the 17-minute fit
     logging.basicConfig(level=logging.WARNING, format="%(asctime)s %(name)s %(message)s")
     fitting.LOG.setLevel(logging.INFO)
     res = fitting.run_fit(args.out or fitting.FIT_PATH, max_evaluations=args.max_evaluations,
@@ -270,7 +272,7 @@ _STUDIES = {"beyond": _study_beyond, "atlas": _study_atlas, "explanations": _stu
 def _cmd_study(args):
     from . import scenarios
 
-    out = Path(args.out) if args.out else scenarios.RESULTS_DIR
+    out = _out_folder(args.out, scenarios.RESULTS_DIR)      # before minutes of sweeps
     _STUDIES[args.what](args, out)
 
 

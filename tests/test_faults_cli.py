@@ -60,6 +60,10 @@ MISTAKES = [
     (("hydro", "--out", "{F}/x.nc"), "is a file, not a folder"),
     (("hydro", "--out", "{T}"), "is a folder, not a file"),
     (("hydro", "--out", "/proc/swathlib/h.nc"), "cannot be written"),
+    (("fit", "--out", "{F}/fit.json"), "is a file, not a folder"),
+    (("fit", "--out", ""), "is not a file name"),
+    (("study", "--out", "{F}"), "is a file: --out takes a folder"),
+    (("study", "atlas", "--out", ""), "--out is empty"),
 ]
 
 
