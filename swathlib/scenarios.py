@@ -513,7 +513,7 @@ def verify_results(ds: xr.Dataset, name: str, path=None, *, rtol: float = 1e-6, 
     1. Its inputs are the scenario's (a file written with ``--set h13=5`` is not ``scenario1``; the
        message lists what differs).
     2. :func:`run` is repeated (NFD with the method survey, time domain, both equivalent
-       linearizations: 1-4 s a scenario) and :func:`swathlib.io.differences` compares every variable,
+       linearizations: a few seconds a scenario) and :func:`swathlib.io.differences` compares every variable,
        coordinate and attribute, so quantities added to :func:`run` are checked too. NaN must be
        where the fresh result has NaN (phase off the wave bins, the linear program under the controller).
 
@@ -549,7 +549,7 @@ def load_results(name: str, directory=None, *, check: bool = True, rtol: float =
     ``name`` is a scenario (``scenario1``) or a variant written by ``run --set`` (``scenario1+h13=2``).
     The file must be readable and, if shipped, match ``data/MANIFEST.sha256``; with ``check`` it must
     also be what the code computes now (:func:`verify_results`: the inputs are the named scenario's and
-    every variable and attribute agrees with a fresh :func:`run`, 1-4 s). The book loads its results
+    every variable and attribute agrees with a fresh :func:`run`, a few seconds). The book loads its results
     this way; a file checked once in a process is not checked again unless its bytes change.
     """
     path = Path(directory or RESULTS_DIR) / f"{name}.nc"
