@@ -111,7 +111,7 @@ def test_command_line_scale_shows_in_the_result(tmp_path, name, expected):
     out = subprocess.run([sys.executable, "-m", "swathlib", "run", name, "--set", "el_linearization_scale=0.7071",
                           "--out", str(tmp_path)], capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stderr
-    ds = xr.open_dataset(tmp_path / f"{name}.nc")
+    ds = xr.open_dataset(tmp_path / f"{name}+el_linearization_scale=0.7071.nc")   # a variant is named after its change
     assert ds.attrs["eqlin_discrepancy_heave_resonance"] == pytest.approx(expected, abs=5e-4)
     assert ds.attrs["el_linearization_scale"] == 0.7071
     assert json.loads(ds.attrs["inputs"])["el_linearization_scale"] == 0.7071
