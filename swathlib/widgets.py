@@ -7,7 +7,8 @@ stack's ``selected_index`` in the browser (``jslink``). The same widget works in
 the saved page, where the widget manager restores the state and the link runs client-side.
 
 Page weight: each frame costs about 1.33 times its PNG size (base64) plus about 2 KB of widget state,
-so keep frames few and small (``dpi``).
+so keep frames few. Frames are drawn at 100 dpi, and legends inside the axes are moved out of them
+(:func:`legends_outside`), so that the text of a frame can be read and no legend covers a curve.
 """
 from __future__ import annotations
 
@@ -17,10 +18,13 @@ from collections.abc import Callable, Sequence
 import ipywidgets as widgets
 import matplotlib.pyplot as plt
 
-__all__ = ["slider", "png"]
+__all__ = ["slider", "png", "legends_outside", "FRAME_DPI"]
+
+#: Resolution of a slider frame: readable text at the page width.
+FRAME_DPI = 100
 
 
-def png(fig, dpi: int = 80) -> bytes:
+def png(fig, dpi: int = FRAME_DPI) -> bytes:
     """The PNG bytes of ``fig``; the figure is closed so that it is not displayed as well."""
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None})
@@ -28,8 +32,35 @@ def png(fig, dpi: int = 80) -> bytes:
     return buf.getvalue()
 
 
+def legends_outside(fig):
+    """Move the legends drawn inside the axes of ``fig`` out of the data, in place; return ``fig``.
+
+    One legend becomes a figure legend below the axes; several stay with their axes, to the right of
+    each. Only figures with the constrained layout are changed (it makes room for the moved legends).
+    """
+    from matplotlib.layout_engine import ConstrainedLayoutEngine
+
+    if not isinstance(fig.get_layout_engine(), ConstrainedLayoutEngine):
+        return fig
+    inside = [ax for ax in fig.axes if ax.get_legend() is not None]
+    if len(inside) == 1:
+        ax = inside[0]
+        handles, labels = ax.get_legend_handles_labels()
+        size = ax.get_legend().get_texts()[0].get_fontsize() if labels else 8
+        ax.get_legend().remove()
+        fig.legend(handles, labels, loc="outside lower center", ncols=min(len(labels), 3), fontsize=size)
+    else:
+        for ax in inside:
+            old = ax.get_legend()
+            size = old.get_texts()[0].get_fontsize() if old.get_texts() else 8
+            handles, labels = ax.get_legend_handles_labels()
+            ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0,
+                      fontsize=size)
+    return fig
+
+
 def slider(draw: Callable, values: Sequence, *, description: str, fmt: str = "{:g}",
-           value=None, dpi: int = 80) -> widgets.VBox:
+           value=None, dpi: int = FRAME_DPI, alt: str = "") -> widgets.VBox:
     """A slider over ``values`` that switches between precomputed figures ``draw(v)``.
 
     Parameters
@@ -45,13 +76,18 @@ def slider(draw: Callable, values: Sequence, *, description: str, fmt: str = "{:
     value : optional
         The initial value (default: the first).
     dpi : int
-        Resolution of the frames.
+        Resolution of the frames (at least 100 for readable text).
+    alt : str
+        What the frames show, for readers who cannot see them: each frame's tooltip (its ``title``)
+        is ``alt`` with the slider's value.
     """
     values = list(values)
     if not values:
         raise ValueError("slider needs at least one value to draw")
     start = values.index(value) if value is not None else 0
-    frames = [widgets.Image(value=png(draw(v), dpi), format="png") for v in values]
+    frames = [widgets.Image(value=png(legends_outside(draw(v)), dpi), format="png",
+                            tooltip=f"{alt} ({description} = {fmt.format(v)})" if alt else None)
+              for v in values]
     stack = widgets.Stack(frames, selected_index=start)
     control = widgets.SelectionSlider(options=[(fmt.format(v), i) for i, v in enumerate(values)], index=start,
                                       description=description, continuous_update=True,
