@@ -13,12 +13,16 @@ One module per group of chapters, every name re-exported here (``plots.fig4_heav
 - :mod:`.nfd`: chapter 7 (Fig. 3, loop gain, convergence histories, spectrum by bin class);
 - :mod:`.results`: chapters 8-11 (Figs 4-13, equivalent-linearization spread);
 - :mod:`.study`: chapter 12 (convergence map, ensembles, sweep scaling);
+- :mod:`.course`: the course chapters (the teaching NFD solver, the reference programs as equations, the
+  closed loop of chapter 6, the forward-speed pitch damping of chapter 4);
 - :mod:`._common`: what they share (DOF labels and units, saving a figure, flowchart blocks).
 """
 from __future__ import annotations
 
 from ._common import save_figure
 from .controller import controller_response, fig2_controller_flowchart, tustin_step_response
+from .course import (closed_loop_response, describing_function, iterate_spectra, kernel_truncation,
+                     pitch_damping_at_speed, residual_histories)
 from .craft import (hull_mesh, hydro_coefficients, plot_excitation_vs_report, plot_radiation_fit,
                     plot_radiation_kernel, transfer_functions)
 from .forces import (angle_of_attack_printed_vs_used, damping_comparison, fig1_velocity_vectors, force_along_hull,
@@ -42,4 +46,6 @@ __all__ = ["fig14_spectra", "save_figure", "readme_figure", "sine_wave_approxima
            "damping_comparison", "loop_gain_by_frequency", "convergence_histories", "nfd_spectrum",
            "hull_mesh", "hydro_coefficients", "eqlin_discrepancy_spread", "convergence_map",
            "loop_gain_boundary", "ensemble_spectra", "ensemble_discrepancy", "ensemble_significant",
-           "sweep_scaling", "plot_excitation_vs_report"]
+           "sweep_scaling", "plot_excitation_vs_report",
+           "residual_histories", "iterate_spectra", "closed_loop_response", "describing_function",
+           "kernel_truncation", "pitch_damping_at_speed"]

@@ -114,7 +114,7 @@ def transfer_functions(ds, speeds=(0.0, 10.0), *, reference=(), omega_max: float
         axes[1, col].set(ylabel=f"phase of {name} (deg)", xlabel="encounter frequency ω (rad/s)",
                          ylim=(-190, 190), yticks=[-180, -90, 0, 90, 180])
     axes[0, 0].legend(fontsize=7, loc="lower left")
-    sign = "e^{-jωt}, eqs 7-10" if convention == "report" else "e^{+iωt}, numpy"
+    sign = r"$e^{-j\omega t}$, eqs 7-10" if convention == "report" else r"$e^{+i\omega t}$, numpy"
     fig.suptitle(f"Transfer functions of the reconstructed SWATH 6A ({sign} convention)", fontsize=11)
     return fig
 
@@ -130,11 +130,12 @@ def hull_mesh(g, panel_size: float = 1.4, craft=None):
     m = hull.mesh(g, panel_size, symmetric=False)
     verts = np.asarray(m.vertices)[np.asarray(m.faces)]
     fig = plt.figure(figsize=(10, 6))
-    ax = fig.add_subplot(projection="3d")
+    ax = fig.add_subplot(projection="3d", computed_zorder=False)   # fins drawn over the hull panels
     fig.subplots_adjust(left=0, right=1, bottom=0, top=0.95)
     ax.add_collection3d(Poly3DCollection(verts, facecolor="#9db7d5", edgecolor="0.35", linewidths=0.15, alpha=0.9))
     c = craft or craft_mod.load()
-    ax.scatter(c["fins.x"], c["fins.y"], c["fins.z"], color="C3", s=30, depthshade=False, label="fins (assumed positions)")
+    ax.scatter(c["fins.x"], c["fins.y"], c["fins.z"], color="C3", edgecolor="k", s=60, depthshade=False, zorder=5,
+               label="fins (assumed positions)")
     half = g.length / 2 + 5
     xx, yy = np.meshgrid([-half, half], [-g.separation, g.separation])
     ax.plot_surface(xx, yy, 0 * xx, color="C0", alpha=0.08)
