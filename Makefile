@@ -8,7 +8,7 @@ VENDOR := book/_vendor/.stamp
 export CAPYTAINE_CACHE_DIR ?= $(CURDIR)/.cache/capytaine
 
 
-.PHONY: book test setup chromium clean
+.PHONY: book test setup chromium clean lab
 
 # The virtual environment, from the pinned environment.txt, with swathlib installed (editable).
 $(STAMP): environment.txt pyproject.toml
@@ -36,6 +36,11 @@ chromium:
 
 book: $(STAMP) $(VENDOR)
 	$(BIN)/jupyter-book build . --all -W -n --keep-going
+
+# The chapters in JupyterLab with a live kernel (the same sliders, running Python); JupyterLab is pinned in
+# environment.txt. LAB_ARGS passes options, e.g. `make lab LAB_ARGS="--no-browser --port 8890"`.
+lab: $(STAMP) $(VENDOR)
+	$(BIN)/jupyter-lab --notebook-dir=book $(LAB_ARGS)
 
 test: book chromium
 	$(BIN)/python -m pytest -n 2 --dist loadgroup
