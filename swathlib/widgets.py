@@ -12,6 +12,8 @@ so keep frames few. Frames are drawn at 100 dpi, and legends inside the axes are
 """
 from __future__ import annotations
 
+import base64
+import html
 import io
 from collections.abc import Callable, Sequence
 
@@ -59,6 +61,13 @@ def legends_outside(fig):
     return fig
 
 
+def _frame(png_bytes: bytes, alt: str) -> widgets.HTML:
+    """One frame: the PNG as an ``<img>`` with its alt text, at most the width of the page."""
+    data = base64.b64encode(png_bytes).decode("ascii")
+    return widgets.HTML(f'<img src="data:image/png;base64,{data}" alt="{html.escape(alt)}" '
+                        'style="max-width: 100%; height: auto">')
+
+
 def slider(draw: Callable, values: Sequence, *, description: str, fmt: str = "{:g}",
            value=None, dpi: int = FRAME_DPI, alt: str = "") -> widgets.VBox:
     """A slider over ``values`` that switches between precomputed figures ``draw(v)``.
@@ -78,15 +87,15 @@ def slider(draw: Callable, values: Sequence, *, description: str, fmt: str = "{:
     dpi : int
         Resolution of the frames (at least 100 for readable text).
     alt : str
-        What the frames show, for readers who cannot see them: each frame's tooltip (its ``title``)
-        is ``alt`` with the slider's value.
+        What the frames show, for readers who cannot see them: each frame's ``alt`` text is ``alt`` with
+        the slider's value. (Frames are ``HTML`` widgets holding an ``<img>`` with its ``alt``, since an
+        ``Image`` widget has no alt text, and the page's widget manager fails on an ``Image`` tooltip.)
     """
     values = list(values)
     if not values:
         raise ValueError("slider needs at least one value to draw")
     start = values.index(value) if value is not None else 0
-    frames = [widgets.Image(value=png(legends_outside(draw(v)), dpi), format="png",
-                            tooltip=f"{alt} ({description} = {fmt.format(v)})" if alt else None)
+    frames = [_frame(png(legends_outside(draw(v)), dpi), f"{alt} ({description} = {fmt.format(v)})" if alt else "")
               for v in values]
     stack = widgets.Stack(frames, selected_index=start)
     control = widgets.SelectionSlider(options=[(fmt.format(v), i) for i, v in enumerate(values)], index=start,

@@ -155,7 +155,7 @@ FIGURES = """() => [...document.querySelectorAll('article figure')].map(f => {
 
 LOOSE_IMAGES = """() => [...document.querySelectorAll('article img')].filter(i => !i.closest('figure')).map(i => i.src.slice(0, 80))"""
 
-FRAME_TITLES = """() => [...document.querySelectorAll('article figure .widget-box img')].map(i => i.getAttribute('title') || '')"""
+FRAME_ALTS = """() => [...document.querySelectorAll('article figure .widget-box img')].map(i => i.getAttribute('alt') || '')"""
 
 
 @pytest.mark.parametrize("doc", chapters())
@@ -176,7 +176,7 @@ def test_chapters_and_figures_are_numbered_with_captions(server, browser, doc):
                 assert len(alt.split()) >= 4 and not re.fullmatch(r"[0-9a-f]{16,}(\.png)?", alt), \
                     f"figure {f['id']!r} has no alt text that says what it shows: {alt!r}"
         assert page.evaluate(LOOSE_IMAGES) == [], "an image stands outside a numbered figure"
-        assert all(len(t.split()) >= 4 for t in page.evaluate(FRAME_TITLES)), "a slider frame has no text alternative"
+        assert all(len(t.split()) >= 4 for t in page.evaluate(FRAME_ALTS)), "a slider frame has no alt text"
     finally:
         page.close()
 
