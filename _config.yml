@@ -4,7 +4,7 @@ title: "A Nonlinear Frequency Domain Simulation for SWATH Craft, reproduced"
 author: swathlib
 copyright: "2026"
 only_build_toc_files: true
-exclude_patterns: [".venv/*", "_build/*", "node_modules/*", "book/_vendor/*", "tests/*", ".pytest_cache/*", "data/*", "swathlib/*", "tools/*", ".cache/*", "README.md"]
+exclude_patterns: [".venv/*", "_build/*", "**/.ipynb_checkpoints/*", "node_modules/*", "book/_vendor/*", "tests/*", ".pytest_cache/*", "data/*", "swathlib/*", "tools/*", ".cache/*", "README.md"]
 
 execute:
   execute_notebooks: force

@@ -28,7 +28,7 @@ ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-f
 pytestmark = pytest.mark.xdist_group("browser")
 
 #: Chapters that have no figure by design.
-NO_FIGURE = {"book/00_course", "book/13_errata"}
+NO_FIGURE = {"book/00_course", "book/13_errata", "book/14_performance"}
 
 
 def chapters() -> list[str]:
