@@ -36,7 +36,7 @@ SUBSETS = {
     "controller": ["test_controller_lag.py", "test_controller_periodic.py", "test_report_numbers.py",
                    "test_reference_controller.py"],
     "eqlin": ["test_eqlin_describing_function.py", "test_reference_eqlin_constants.py", "test_discrepancy_scale.py"],
-    "seaway": ["test_seaway_spectrum.py", "test_consistency_with_appendix_a.py", "test_reference_forces.py"],
+    "seaway": ["test_seaway_spectrum.py", "test_reference_seaway.py", "test_consistency_with_appendix_a.py", "test_reference_forces.py"],
     "spectral": ["test_spectral_grid.py", "test_reference_spectral_grid.py", "test_reference_nfd_residual.py", "test_nfd_linear_limit.py"],
     "nfd": ["test_nfd_methods.py", "test_nfd_linear_limit.py", "test_nfd_consistency_with_solve_ivp.py",
             "test_reference_nfd_residual.py"],
