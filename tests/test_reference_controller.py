@@ -166,8 +166,8 @@ def test_three_dimensional_batch():
 
 
 def test_grid_uniformity_is_checked_to_1e_9_of_the_step():
-    """An irregularity of 4e-9 s on a 2.3 s step (1.7e-9 of it, above rtol 1e-9) is not uniform."""
+    """Steps differing by 8e-9 s on a 2.3 s step (3.5e-9 of it, above rtol 1e-9) are not uniform."""
     c = FinController()
-    t = np.arange(64) * 2.3 + 4e-9 * (-1.0) ** np.arange(64)
+    t = np.arange(64) * 2.3 + 2e-9 * (-1.0) ** np.arange(64)
     with pytest.raises(ValueError, match="^t must be uniformly spaced"):
         c.periodic(np.zeros(64), t)
