@@ -117,13 +117,7 @@ def is_message_text(minus: list[str], plus: list[str]) -> bool:
     return all(_MESSAGE_LINE.search(m) and norm(m) == norm(p) for m, p in zip(minus, plus))
 
 
-def _copy(dest: Path, module: str):
-    if dest.exists():
-        shutil.rmtree(dest)
-    dest.mkdir(parents=True)
-    for name in ("swathlib", "tests", "data"):
-        shutil.copytree(ROOT / name, dest / name, ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
-    shutil.copy2(ROOT / "pyproject.toml", dest / "pyproject.toml")
+def _config(dest: Path, module: str):
     tests = [f"tests/{t}" for t in SUBSETS[module] if (ROOT / "tests" / t).exists()]
     (dest / "setup.cfg").write_text(
         "[mutmut]\n"
@@ -132,6 +126,16 @@ def _copy(dest: Path, module: str):
         "also_copy = data\n"
         "pytest_add_cli_args = -p no:cacheprovider -p no:xdist\n"
         "pytest_add_cli_args_test_selection =\n" + "".join(f"    {t}\n" for t in tests))
+
+
+def _copy(dest: Path, module: str):
+    if dest.exists():
+        shutil.rmtree(dest)
+    dest.mkdir(parents=True)
+    for name in ("swathlib", "tests", "data"):
+        shutil.copytree(ROOT / name, dest / name, ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    shutil.copy2(ROOT / "pyproject.toml", dest / "pyproject.toml")
+    _config(dest, module)
 
 
 def _status(dest: Path) -> dict[str, str]:
@@ -144,12 +148,14 @@ def _status(dest: Path) -> dict[str, str]:
     return status
 
 
-def rerun_survivors(dest: Path, env: dict):
+def rerun_survivors(dest: Path, module: str, env: dict):
     """Copy the repository's current tests into an existing run and re-test only its survivors (new tests
     for old survivors, without re-running the mutants already killed)."""
     for target in (dest / "tests", dest / "mutants" / "tests"):
         shutil.copytree(ROOT / "tests", target, dirs_exist_ok=True,
                         ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    _config(dest, module)                     # the module's current test subset
+    shutil.copy2(dest / "setup.cfg", dest / "mutants" / "setup.cfg")
     names = [n for n, s in _status(dest).items() if s == "survived"]
     if names:
         subprocess.run(["nice", "-n", "15", str(MUTMUT), "run", "--max-children", "1", *names], cwd=dest, env=env,
@@ -160,7 +166,7 @@ def run(module: str, *, fresh: bool = True, rerun: bool = False) -> dict:
     dest = WORK / module
     env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1", MPLBACKEND="Agg")
     if rerun:
-        rerun_survivors(dest, env)
+        rerun_survivors(dest, module, env)
         fresh = False
     if fresh:
         _copy(dest, module)
