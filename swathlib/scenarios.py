@@ -34,7 +34,7 @@ from .constants import DEG, KNOT
 from .controller import FinController
 
 __all__ = ["Scenario", "SCENARIOS", "Problem", "build", "solve_nfd", "method_survey", "run", "RESULTS_DIR",
-           "heave_resonance", "eqlin_discrepancy", "resonance_comparison", "load_results", "summary",
+           "solve_programs", "heave_resonance", "eqlin_discrepancy", "resonance_comparison", "load_results", "summary",
            "eqlin_experiment", "seed_spread", "sensitivity"]
 
 RESULTS_DIR = report.DATA_DIR / "results"
@@ -286,6 +286,32 @@ def resonance_comparison(problem: Problem) -> dict:
     el = _eqlin(problem, "describing_function")
     return {"k": k, "omega": float(problem.grid.omega[k]), "nfd_heave": float(abs(X[k, 0])),
             "discrepancy": eqlin_discrepancy(X, None if el is None else el.X, k)}
+
+
+def solve_programs(problem: Problem, *, time_domain: bool = True, td_tol: float = 1e-3) -> dict:
+    """The three programs' responses to one problem, without a dataset (for explorations and sliders).
+
+    Cheaper than :func:`run`: one NFD solve (:func:`solve_nfd`, no survey of the other methods), the
+    time domain marched to periodicity ``td_tol`` (skipped when ``time_domain`` is false) and
+    describing-function equivalent linearization (None with the controller, as in the report).
+
+    Returns a dict: ``omega`` (n,), ``wave`` (n,) complex wave amplitude on the bins, ``nfd``,
+    ``time_domain`` and ``equivalent_linearization`` complex amplitudes (n, 2) in m and rad (or None),
+    ``k`` the heave-resonance bin and ``discrepancy`` the equivalent-linearization discrepancy there
+    (:func:`eqlin_discrepancy`, NaN without a linear solution), ``t`` and ``x`` (2, nt) the NFD motion over
+    one period, and with the controller ``fin_order`` and ``fin_angle`` (nt,) in rad.
+    """
+    res = solve_nfd(problem)
+    td = _time_domain(problem, td_tol, None).X if time_domain else None
+    el = _eqlin(problem, "describing_function")
+    X_el = None if el is None else el.X
+    k = heave_resonance(res.X, problem.wave)
+    out = {"omega": problem.grid.omega, "wave": problem.wave, "nfd": res.X, "time_domain": td,
+           "equivalent_linearization": X_el, "k": k, "discrepancy": eqlin_discrepancy(res.X, X_el, k),
+           "t": problem.grid.t, "x": res.x}
+    if problem.scenario.controller:
+        out["fin_order"], out["fin_angle"] = _fin_series(problem, res.X)
+    return out
 
 
 def run(scenario: Scenario | str, *, craft=None, hydro_ds=None, td_tol: float = 1e-4, progress=None) -> xr.Dataset:
