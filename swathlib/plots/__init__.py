@@ -13,6 +13,7 @@ One module per group of chapters, every name re-exported here (``plots.fig4_heav
 - :mod:`.nfd`: chapter 7 (Fig. 3, loop gain, convergence histories, spectrum by bin class);
 - :mod:`.results`: chapters 8-11 (Figs 4-13, equivalent-linearization spread);
 - :mod:`.study`: chapter 12 (convergence map, ensembles, sweep scaling);
+- :mod:`.explore`: chapters 8-10's sliders (the three programs over one parameter, fins and heave over the gain);
 - :mod:`._common`: what they share (DOF labels and units, saving a figure, flowchart blocks).
 """
 from __future__ import annotations
@@ -21,6 +22,7 @@ from ._common import save_figure
 from .controller import controller_response, fig2_controller_flowchart, tustin_step_response
 from .craft import (hull_mesh, hydro_coefficients, plot_excitation_vs_report, plot_radiation_fit,
                     plot_radiation_kernel, transfer_functions)
+from .explore import ControllerSweep, ProgramSweep, controller_sweep, legend_outside, program_sweep
 from .forces import (angle_of_attack_printed_vs_used, damping_comparison, fig1_velocity_vectors, force_along_hull,
                      lift_drag_laws)
 from .nfd import convergence_histories, fig3_nfd_flowchart, loop_gain_by_frequency, nfd_spectrum
@@ -42,4 +44,5 @@ __all__ = ["fig14_spectra", "save_figure", "readme_figure", "sine_wave_approxima
            "damping_comparison", "loop_gain_by_frequency", "convergence_histories", "nfd_spectrum",
            "hull_mesh", "hydro_coefficients", "eqlin_discrepancy_spread", "convergence_map",
            "loop_gain_boundary", "ensemble_spectra", "ensemble_discrepancy", "ensemble_significant",
-           "sweep_scaling", "plot_excitation_vs_report"]
+           "sweep_scaling", "plot_excitation_vs_report",
+           "ProgramSweep", "program_sweep", "ControllerSweep", "controller_sweep", "legend_outside"]
