@@ -169,12 +169,18 @@ class ControllerSweep:
     def draw(self, value):
         r, r0 = self.sweep.result(value), self.open_loop
         fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 5.6), sharex=True, layout="constrained")
-        fins = max(max(np.abs(x["fin_order"]).max() for x in self.sweep.results), self.clip)
+        # the same scale in every frame, a little beyond the clip: the fin angle never exceeds it, and an
+        # order far beyond it is named instead of squeezing the angle into a thin band
+        lim = 1.6 * self.clip
+        peak = np.abs(r["fin_order"]).max()
         a1.plot(r["t"], r["fin_order"] / DEG, color="0.45", lw=1, label="fin order δ_ORD")
         a1.plot(r["t"], r["fin_angle"] / DEG, "C0", lw=1.5, label="fin angle δ")
         for s in (-1, 1):
             a1.axhline(s * self.clip / DEG, color="C3", lw=0.8, ls="--", label="clip ±δ_MAX" if s > 0 else None)
-        a1.set(ylabel="angle (deg, trailing edge up +)", ylim=(-1.08 * fins / DEG, 1.08 * fins / DEG))
+        if peak > lim:
+            a1.text(0.99, 0.97, f"order peaks at {peak / DEG:.0f}°, off the scale", transform=a1.transAxes,
+                    ha="right", va="top", fontsize=8, color="0.3", bbox=dict(fc="white", ec="none", alpha=0.8))
+        a1.set(ylabel="angle (deg, trailing edge up +)", ylim=(-lim / DEG, lim / DEG))
         heave = max(np.abs(x["x"][0]).max() for x in (*self.sweep.results, r0))
         a2.plot(r0["t"], r0["x"][0], "k", lw=1, label="heave without controller")
         a2.plot(r["t"], r["x"][0], "C0", lw=1, label="heave with controller")
