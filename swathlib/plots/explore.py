@@ -41,11 +41,11 @@ def legend_outside(fig, ncol: int = 3):
     The figure must use the constrained layout (every figure of :mod:`swathlib.plots` does).
     """
     ax = fig.axes[0]
+    if ax.get_legend() is None:          # nothing inside the axes (the figure may have its own legend already)
+        return fig
     handles, labels = ax.get_legend_handles_labels()
-    if ax.get_legend() is not None:
-        ax.get_legend().remove()
-    if handles:
-        fig.legend(handles, labels, loc="outside lower center", ncol=ncol, fontsize=8, frameon=False)
+    ax.get_legend().remove()
+    fig.legend(handles, labels, loc="outside lower center", ncol=ncol, fontsize=8, frameon=False)
     return fig
 
 
