@@ -6,7 +6,6 @@ time domain and equivalent linearization) and keeps the answers; its ``draw(valu
 that value, drawn on axes shared by every frame so that a slider (:func:`swathlib.widgets.slider`)
 shows the motion change, not the axes. :func:`controller_sweep` does the same for the fin order,
 fin angle and heave over one period (the report's Figures 12 and 13) as the gain moves.
-:func:`legend_outside` moves a figure's legend off its data.
 
 Amplitudes are SI inside (m, rad); the axes show m and degrees.
 """
@@ -22,7 +21,7 @@ from .. import scenarios, study
 from ..constants import DEG
 from ._common import DOFS
 
-__all__ = ["PROGRAMS", "ProgramSweep", "program_sweep", "ControllerSweep", "controller_sweep", "legend_outside"]
+__all__ = ["PROGRAMS", "ProgramSweep", "program_sweep", "ControllerSweep", "controller_sweep"]
 
 #: The report's three programs, in the order of the result files' ``simulation`` coordinate.
 PROGRAMS = ("nfd", "time_domain", "equivalent_linearization")
@@ -33,20 +32,6 @@ _STYLE = {
     "equivalent_linearization": dict(color="C2", marker="^", mfc="none", ms=6, ls="none",
                                      label="equivalent linearization"),
 }
-
-
-def legend_outside(fig, ncol: int = 3):
-    """Move the legend of ``fig``'s first axes below the axes, clear of the data; return ``fig``.
-
-    The figure must use the constrained layout (every figure of :mod:`swathlib.plots` does).
-    """
-    ax = fig.axes[0]
-    if ax.get_legend() is None:          # nothing inside the axes (the figure may have its own legend already)
-        return fig
-    handles, labels = ax.get_legend_handles_labels()
-    ax.get_legend().remove()
-    fig.legend(handles, labels, loc="outside lower center", ncol=ncol, fontsize=8, frameon=False)
-    return fig
 
 
 @dataclass(frozen=True)
