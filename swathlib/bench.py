@@ -14,7 +14,8 @@ import numpy as np
 
 from . import nfd
 
-__all__ = ["oscillator_problem", "nfd_benchmark", "format_nfd_benchmark", "OSCILLATORS"]
+__all__ = ["oscillator_problem", "nfd_benchmark", "format_nfd_benchmark", "OSCILLATORS", "scenario_benchmark",
+           "nfd_vs_time_domain"]
 
 #: The 1-DOF systems m x'' + c x' + k x = F(t) + f(x, x') of :func:`oscillator_problem`.
 OSCILLATORS = {
@@ -159,13 +160,49 @@ def scenario_benchmark(scenario="scenario3", repeats=5) -> dict:
     """NFD against the time domain on one of the report's scenarios, in one process (contract: ``bench``).
 
     The time domain runs with the cheapest settings that still agree with NFD within 2 %
-    (:func:`swathlib.timedomain.fastest_settings`); see :func:`swathlib.timedomain.benchmark`.
+    (:func:`swathlib.timedomain.fastest_settings`); see :func:`nfd_vs_time_domain`.
     """
-    from . import scenarios, timedomain
+    from . import scenarios
 
     p = scenarios.build(scenario)
-    return timedomain.benchmark(p.coefficients, p.grid, p.f_ext, p.force, scenario=p.scenario.name,
-                                repeats=repeats)
+    return nfd_vs_time_domain(p.coefficients, p.grid, p.f_ext, p.force, scenario=p.scenario.name,
+                              repeats=repeats)
+
+
+def nfd_vs_time_domain(coeffs, grid, f_ext, viscous, *, scenario: str = "", nfd_method=None, nfd_tol: float = 1e-6,
+                       rtol: float = 0.02, repeats: int = 5) -> dict:
+    """Time the NFD solve and the fastest agreeing time-domain run of one problem, in one process.
+
+    The NFD solution at ``tol=1e-12`` is the reference; the NFD is timed at ``nfd_tol`` (median of
+    ``repeats`` after a warm-up) and its own difference from the reference reported; the time domain
+    at the settings of :func:`swathlib.timedomain.fastest_settings` (median of ``min(repeats, 3)`` runs), so that the
+    comparison is fair: the time domain runs with its cheapest settings that still agree within
+    ``rtol``. Returns the fields of ``python -m swathlib bench --json`` (contract) and the settings.
+    (Moved here from ``swathlib.timedomain.benchmark``: the time domain does not import the NFD solver.)
+    """
+    from .linear import receptance
+    from .timedomain import agreement, fastest_settings, simulate
+
+    H = receptance(coeffs)
+    kw = {} if nfd_method is None else {"method": nfd_method}
+    X_ref = nfd.solve(grid.omega, H, f_ext, viscous, tol=1e-12, max_iter=2000, **kw).X
+    times = []
+    for _ in range(int(repeats) + 1):
+        start = time.perf_counter()
+        X_nfd = nfd.solve(grid.omega, H, f_ext, viscous, tol=nfd_tol, **kw).X
+        times.append(time.perf_counter() - start)
+    best = fastest_settings(coeffs, grid, f_ext, X_ref, viscous=viscous, rtol=rtol)
+    td_times = [best["seconds"]]
+    for _ in range(min(int(repeats), 3) - 1):
+        td_times.append(simulate(coeffs, grid, f_ext, viscous=viscous, progress=False,
+                                 **best["settings"]).seconds)
+    nfd_s, td_s = float(np.median(times[1:])), float(np.median(td_times))
+    return {"scenario": scenario, "nfd_seconds": nfd_s, "time_domain_seconds": td_s,
+            "speedup": td_s / nfd_s, "max_amplitude_rel_diff": best["agreement"]["max_amplitude_rel_diff"],
+            "nfd_tol": nfd_tol, "nfd_max_amplitude_rel_diff": agreement(X_nfd, X_ref)["max_amplitude_rel_diff"],
+            "time_domain_settings": {**best["settings"], "periods": best["periods"],
+                                     "h": best["result"].settings["h"]},
+            "time_domain_tried": best["tried"]}
 
 
 def format_scenario_benchmark(r: dict) -> str:

@@ -47,7 +47,7 @@ from swathlib.spectral import to_freq, to_time
 
 __all__ = ["FinController", "ControllerState", "ControllerRun", "ControllerError"]
 
-logger = logging.getLogger(__name__)
+LOG = logging.getLogger(__name__)
 
 
 class ControllerError(RuntimeError):

@@ -18,7 +18,7 @@ entry for the book. A bad file raises :class:`CraftError` naming the entry and t
 from __future__ import annotations
 
 import math
-import os
+import json
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,11 +26,13 @@ from pathlib import Path
 import numpy as np
 
 from .constants import G, RHO
+from .io import atomic_write
 
 __all__ = ["Craft", "CraftError", "Entry", "load", "write", "entries_from_geometry", "write_from_fit",
-           "geometry", "CRAFT_PATH", "SCHEMA", "SOURCES"]
+           "geometry", "inertia_matrix", "hydrostatic_stiffness", "load_fit", "CRAFT_PATH", "FIT_PATH", "SCHEMA", "SOURCES"]
 
 CRAFT_PATH = Path(__file__).resolve().parent.parent / "data" / "swath6a.toml"
+FIT_PATH = CRAFT_PATH.with_name("craft_fit.json")   #: the stored fit the craft file is written from
 SOURCES = ("report", "fitted", "assumed")
 FIELDS = ("value", "unit", "source", "note")
 
@@ -212,6 +214,17 @@ def load(path: Path | str | None = None) -> Craft:
     return Craft(entries, path)
 
 
+def inertia_matrix(craft: Craft) -> np.ndarray:
+    """The rigid-body inertia of eqs 1-2, diag(M, I5) (kg, kg m^2), heave and pitch."""
+    return np.diag([craft["mass"], craft["pitch_inertia"]])
+
+
+def hydrostatic_stiffness(craft: Craft) -> np.ndarray:
+    """The restoring coefficients [[C33, C35], [C53, C55]] of eqs 1-2 (N/m, N, N m/rad), C53 = C35."""
+    c35 = craft["hydrostatics.c35"]
+    return np.array([[craft["hydrostatics.c33"], c35], [c35, craft["hydrostatics.c55"]]])
+
+
 def geometry(craft: Craft):
     """The :class:`swathlib.hull.Geometry` of a craft description."""
     from .hull import Geometry
@@ -363,18 +376,22 @@ def write(entries: dict, path: Path | str | None = None, *, header: str = "") ->
         lines.append(f"[{key}]")
         lines += [f"{f} = {_toml_value(e[f])}" for f in FIELDS if f in e]
         lines.append("")
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    tmp.write_text("\n".join(lines))
-    os.replace(tmp, path)
-    return path
+    return atomic_write(path, "\n".join(lines))
+
+
+def load_fit(path: Path | str = FIT_PATH) -> dict:
+    """The stored fit result (``data/craft_fit.json``, written by :func:`swathlib.fitting.run_fit`)."""
+    path = Path(path)
+    if not path.exists():
+        raise FileNotFoundError(f"{path}: no stored fit; run `python -m swathlib fit` to make it")
+    return json.loads(path.read_text())
 
 
 def write_from_fit(fit: dict | None = None, path: Path | str | None = None) -> Path:
     """(Re)write data/swath6a.toml from the stored fit (data/craft_fit.json)."""
-    from . import fitting
     from .hull import Geometry
 
-    fit = fit or fitting.load_fit()
+    fit = fit or load_fit()
     g = Geometry(**fit["geometry"])
     header = ("SWATH 6A, reconstructed (swathlib issue 3). Written by swathlib.craft.write_from_fit from\n"
               "data/craft_fit.json (python -m swathlib.fitting); do not edit by hand. SI units throughout.\n"

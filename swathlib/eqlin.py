@@ -61,8 +61,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import forces, spectral
+from .forces import orbital_velocity_spectrum  # re-exported: eqlin.orbital_velocity_spectrum
 from .constants import RHO
-from .linear import Coefficients, receptance
+from .io import frequency_dataset
+from .linear import Coefficients, complex_response, receptance
 
 __all__ = ["QuadraticTerms", "solve_terms", "solve", "solve_model", "element_terms",
            "orbital_velocity_spectrum", "EqlinResult", "ControllerNotSupported", "METHODS"]
@@ -150,12 +152,12 @@ def solve_terms(omega, H, f_ext, terms: QuadraticTerms, *, method="describing_fu
     omega, H = np.asarray(omega, float), np.asarray(H, complex)
     f_ext = np.asarray(f_ext, complex)
     eye = np.eye(H.shape[-1])
-    X = np.einsum("kij,kj->ki", H, f_ext)
+    X = complex_response(H, f_ext)
     c = terms.coefficients(terms.velocity(omega, X), method)
     history = []
     for _ in range(int(max_iter)):
         G, F_w = terms.force_matrices(omega, c)
-        X_new = np.linalg.solve(eye - H @ G, np.einsum("kij,kj->ki", H, f_ext + F_w)[..., None])[..., 0]
+        X_new = np.linalg.solve(eye - H @ G, complex_response(H, f_ext + F_w)[..., None])[..., 0]
         change = np.linalg.norm(X_new - X, axis=0) / np.maximum(np.linalg.norm(X_new, axis=0), 1e-300)
         history.append(float(change.max()))
         X = X_new
@@ -169,26 +171,6 @@ def solve_terms(omega, H, f_ext, terms: QuadraticTerms, *, method="describing_fu
 # ---------------------------------------------------------------------------------------------
 # the SWATH's elements as terms
 # ---------------------------------------------------------------------------------------------
-
-def orbital_velocity_spectrum(waves: forces.Waves, elements: forces.Elements, grid: spectral.FrequencyGrid):
-    """Wave orbital velocities at every element on the FFT bins, (u_x, u_z) each (n_bins, n_el) complex.
-
-    A head-sea component ``zeta = a sin(omega_e t + k x + gamma)`` has (report-notes, as in
-    :mod:`swathlib.forces`) ``zeta_Z' = a omega e^{kz} cos(omega_e t + k x + gamma)`` and
-    ``zeta_X' = -a omega e^{kz} sin(...)``: in numpy's convention the complex amplitudes at the bin
-    of omega_e are ``U_Z = a omega e^{kz} e^{i (k x + gamma)}`` and ``U_X = i U_Z``. Components on
-    one bin add up.
-    """
-    phase = np.asarray(waves.phase, dtype=float)
-    if phase.ndim != 1:
-        raise ValueError("one sea realisation is needed: waves.phase must be 1-D")
-    k = grid.bin_index(waves.omega_e)
-    amp = (waves.amplitude * waves.omega)[:, None] * np.exp(waves.k[:, None] * elements.z[None, :])
-    amp = amp * np.exp(1j * (waves.k[:, None] * elements.x[None, :] + phase[:, None]))
-    uz = np.zeros((grid.n_bins, len(elements)), complex)
-    np.add.at(uz, k, amp)
-    return 1j * uz, uz
-
 
 def element_terms(elements: forces.Elements, waves, speed: float, grid: spectral.FrequencyGrid, *,
                   method="describing_function", zero_speed_fins="drag", rho=RHO) -> QuadraticTerms:
@@ -255,9 +237,7 @@ class EqlinResult:
 
     def to_dataset(self, dof_names=None, dof_units=None):
         """The layout of :meth:`swathlib.nfd.NFDResult.to_dataset` (``residual(iteration)`` is the change of X)."""
-        from .timedomain import _frequency_dataset
-
-        ds = _frequency_dataset(self.omega, self.X, self.t, self.x, self.v, dof_names, dof_units)
+        ds = frequency_dataset(self.omega, self.X, self.t, self.x, self.v, dof_names=dof_names, dof_units=dof_units)
         ds = ds.assign_coords(iteration=("iteration", np.arange(1, self.iterations + 1),
                                          {"units": "1", "long_name": "equivalent-linearization iteration"}))
         ds["residual"] = ("iteration", self.residuals, {"units": "1", "long_name":
@@ -321,8 +301,5 @@ def solve(system, grid: spectral.FrequencyGrid, f_ext, elements: forces.Elements
 def solve_model(system, grid, f_ext, model: forces.ViscousForces, **options) -> EqlinResult:
     """:func:`solve` with the elements, waves, speed, rho and controller of a ViscousForces model
     (and its treatment of the fins at zero speed)."""
-    from .timedomain import _fins_removed
-
-    fins = "off" if model.speed == 0 and _fins_removed(model) else "drag"
     return solve(system, grid, f_ext, model.elements, model.waves, model.speed,
-                 controller=model.controller, rho=model.rho, zero_speed_fins=fins, **options)
+                 controller=model.controller, rho=model.rho, zero_speed_fins=model.zero_speed_fins, **options)

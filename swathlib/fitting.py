@@ -27,18 +27,17 @@ from __future__ import annotations
 import json
 import logging
 import math
-import os
 import time
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
-from . import hull, seaway
+from . import hull, seaway   # hull sets Capytaine's cache folder
 from .constants import G, KNOT, RHO
+from .craft import FIT_PATH, load_fit   # re-exported: fitting.FIT_PATH, fitting.load_fit
+from .io import atomic_write
 from .report import DATA_DIR, SPEEDS_KNOTS, appendix_a
-
-os.environ.setdefault("CAPYTAINE_CACHE_DIR", str(DATA_DIR.parent / ".cache" / "capytaine"))
 
 __all__ = ["report_excitation", "fast_excitation", "capytaine_excitation", "misfit_table",
            "misfit_summary", "TARGETS", "SUSPECT_PHASES", "load_fit", "fit", "FIT_PATH",
@@ -46,8 +45,6 @@ __all__ = ["report_excitation", "fast_excitation", "capytaine_excitation", "misf
            "computed_at_report", "CapytaineModel", "run_fit", "EvaluationBudget"]
 
 LOG = logging.getLogger(__name__)
-
-FIT_PATH = DATA_DIR / "craft_fit.json"
 
 #: Misfit targets of the reconstruction (issue 3): rms magnitude error in % of the peak tabulated
 #: value, per speed; phase error (rad) where the tabulated magnitude exceeds 20% of its peak.
@@ -370,17 +367,7 @@ def run_fit(out: Path | str = FIT_PATH, *, max_evaluations: int = 50, polish_eva
 
 
 def _write_json_atomic(path: Path, obj) -> None:
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    tmp.write_text(json.dumps(obj, indent=1, default=float) + "\n")
-    os.replace(tmp, path)
-
-
-def load_fit(path: Path | str = FIT_PATH) -> dict:
-    """The stored fit result (``data/craft_fit.json``)."""
-    path = Path(path)
-    if not path.exists():
-        raise FileNotFoundError(f"{path}: no stored fit; run `python -m swathlib.fitting` to make it")
-    return json.loads(path.read_text())
+    atomic_write(path, json.dumps(obj, indent=1, default=float) + "\n")
 
 
 def main(argv=None) -> int:

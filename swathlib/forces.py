@@ -48,12 +48,12 @@ from swathlib.constants import G, KNOT, RHO
 
 __all__ = [
     "Elements", "Waves", "ViscousForces", "ElementForces",
-    "relative_velocity", "angle_of_attack", "hull_section_forces", "fin_forces",
+    "relative_velocity", "angle_of_attack", "orbital_velocity_spectrum", "hull_section_forces", "fin_forces",
     "small_angle_damping", "small_angle_stiffness", "small_angle_force_matrix",
     "equivalent_drag_damping",
 ]
 
-logger = logging.getLogger(__name__)
+LOG = logging.getLogger(__name__)
 
 _KINDS = ("hull", "fin")
 _ZERO_SPEED_FINS = ("drag", "off")
@@ -283,6 +283,26 @@ def _orbital_velocities(waves: Waves | None, x, z, t):
 # The laws of one element
 # --------------------------------------------------------------------------------------------------
 
+def orbital_velocity_spectrum(waves: Waves, elements: Elements, grid):
+    """Wave orbital velocities at every element on the FFT bins (a :class:`swathlib.spectral.FrequencyGrid`), (u_x, u_z) each (n_bins, n_el) complex.
+
+    A head-sea component ``zeta = a sin(omega_e t + k x + gamma)`` has (report-notes, as in
+    :mod:`swathlib.forces`) ``zeta_Z' = a omega e^{kz} cos(omega_e t + k x + gamma)`` and
+    ``zeta_X' = -a omega e^{kz} sin(...)``: in numpy's convention the complex amplitudes at the bin
+    of omega_e are ``U_Z = a omega e^{kz} e^{i (k x + gamma)}`` and ``U_X = i U_Z``. Components on
+    one bin add up.
+    """
+    phase = np.asarray(waves.phase, dtype=float)
+    if phase.ndim != 1:
+        raise ValueError("one sea realisation is needed: waves.phase must be 1-D")
+    k = grid.bin_index(waves.omega_e)
+    amp = (waves.amplitude * waves.omega)[:, None] * np.exp(waves.k[:, None] * elements.z[None, :])
+    amp = amp * np.exp(1j * (waves.k[:, None] * elements.x[None, :] + phase[:, None]))
+    uz = np.zeros((grid.n_bins, len(elements)), complex)
+    np.add.at(uz, k, amp)
+    return 1j * uz, uz
+
+
 def relative_velocity(x, speed, z0_dot, theta, theta_dot, zeta_x_dot=0.0, zeta_z_dot=0.0):
     """Water velocity relative to an element, in the element's axes (eqs 18-19 reconstructed, 24-25).
 
@@ -455,13 +475,14 @@ class ViscousForces:
         Prescribed fin deflection on ``t``, rad, positive trailing edge up; row = ``fin_index``.
     controller : swathlib.controller.FinController, optional
         Runs the fin controller (Fig. 2) on the heave velocity of each evaluation, in its periodic
-        steady state over ``t``; the fins it drives get its fin angle. After a call,
-        ``fin_order`` and ``fin_angle`` hold the time series (rad), e.g. for Figure 12.
+        steady state over ``t``; the fins it drives get its fin angle. :meth:`fin_series` returns
+        the fin order and fin angle (rad) of a motion, e.g. for Figure 12; a call changes no state.
     zero_speed_fins : {'drag', 'off'}
         At U0 = 0 the fin lift (eq. 22) is off: the report states that "at zero speed, the fins are
         not force effectors", and eq. 22, a small-angle lift law, would otherwise act on a
         cross flow at alpha = +-90 degrees. ``'drag'`` (default) keeps the fins' cross-flow drag
         (eq. 23), which does not need forward speed; ``'off'`` removes the fins altogether.
+        Kept as the attribute ``zero_speed_fins``; :attr:`fins_removed` says whether it applies.
         The hull lift (eq. 16) is kept at every speed: at U0 = 0 its |V1| holds only the small
         orbital and motion terms, and sin(alpha)|cos(alpha)| goes to zero in pure cross flow.
     rho : float
@@ -489,14 +510,18 @@ class ViscousForces:
                              "speed (report); give no delta or controller at speed 0")
         self.delta = None if delta is None else _check_delta(delta, self.t.size)
         self.controller = controller
-        self.fin_order = self.fin_angle = None
-        self._setup_groups(zero_speed_fins)
+        self.zero_speed_fins = zero_speed_fins
+        self._setup_groups()
         self._wave_cache = self._element_waves(self.t)
 
-    def _setup_groups(self, zero_speed_fins: str):
+    @property
+    def fins_removed(self) -> bool:
+        """Whether the fins are left out altogether (zero speed with ``zero_speed_fins='off'``)."""
+        return self.speed == 0 and self.zero_speed_fins == "off"
+
+    def _setup_groups(self):
         el = self.elements
-        drop_fins = self.speed == 0 and zero_speed_fins == "off"
-        self._groups = (np.flatnonzero(~el.is_fin), np.flatnonzero(el.is_fin & (not drop_fins)))
+        self._groups = (np.flatnonzero(~el.is_fin), np.flatnonzero(el.is_fin & (not self.fins_removed)))
         q = 0.5 * self.rho * el.area
         k_lift, k_drag = q * el.lift_coefficient, q * el.drag_coefficient
         if self.speed == 0:
@@ -521,7 +546,7 @@ class ViscousForces:
     def _waves_at(self, t):
         if self._on_grid(t):
             return self._wave_cache
-        logger.debug("orbital velocities recomputed for %d samples off the model's grid", t.size)
+        LOG.debug("orbital velocities recomputed for %d samples off the model's grid", t.size)
         return self._element_waves(t)
 
     def _inputs(self, t, x, v):
@@ -551,8 +576,19 @@ class ViscousForces:
         if self.delta is not None:
             return self.delta[..., self._fin_rows, :]
         run = self.controller.periodic(v[..., 0, :], t)
-        self.fin_order, self.fin_angle = run.order, run.angle
         return self._driven * run.angle[..., None, :]
+
+    def fin_series(self, t, x, v):
+        """Fin order delta_ORD and fin angle delta (rad) over ``t`` for the motion (x, v) (Fig. 2).
+
+        The controller's periodic steady state on the heave velocity ``v[..., 0, :]``, as the force
+        call uses it; ``(None, None)`` without a controller. Changes nothing on the model.
+        """
+        if self.controller is None:
+            return None, None
+        t, x, v, _ = self._inputs(t, x, v)
+        run = self.controller.periodic(v[..., 0, :], t)
+        return run.order, run.angle
 
     def _group_forces(self, t, x, v, delta, combined: bool = False):
         """(lift, drag) of the hull sections and of the fins; with ``combined`` their sum L + D only

@@ -33,10 +33,12 @@ import numpy as np
 
 from .constants import G, RHO
 
-os.environ.setdefault("CAPYTAINE_CACHE_DIR", os.path.join(os.path.dirname(os.path.dirname(
+#: Capytaine's cache folder, set here once for every module that runs Capytaine (hull, fitting, hydro
+#: all import this module first); an outer CAPYTAINE_CACHE_DIR (the Makefile's) wins.
+CAPYTAINE_CACHE_DIR = os.environ.setdefault("CAPYTAINE_CACHE_DIR", os.path.join(os.path.dirname(os.path.dirname(
     os.path.abspath(__file__))), ".cache", "capytaine"))
 
-__all__ = ["Geometry", "GeometryError", "radius", "strut_half_thickness", "lcb_shift", "hydrostatics",
+__all__ = ["CAPYTAINE_CACHE_DIR", "Geometry", "GeometryError", "radius", "strut_half_thickness", "lcb_shift", "hydrostatics",
            "section_integrals", "sections", "mesh", "lid_mesh", "body", "mesh_check"]
 
 LOG = logging.getLogger(__name__)

@@ -35,7 +35,6 @@ frequency of its FFT grid; the report took them from Lee's strip-theory programm
 from __future__ import annotations
 
 import logging
-import os
 import time
 from contextlib import contextmanager
 from pathlib import Path
@@ -43,10 +42,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import __version__, craft as craft_mod, hull, io, seaway
+from . import craft as craft_mod, hull, io, seaway   # hull sets Capytaine's cache folder
 from .constants import G, KNOT, RHO
-
-os.environ.setdefault("CAPYTAINE_CACHE_DIR", str(Path(__file__).resolve().parent.parent / ".cache" / "capytaine"))
 
 __all__ = ["load", "build_database", "compute", "HYDRO_PATH", "PANEL_SIZE", "COARSE_PANEL_SIZE", "D_OMEGA",
            "N_TIME", "SPEEDS", "DOFS", "stf_speed_corrections", "haskind_excitation", "natural_frequencies",
@@ -247,8 +244,8 @@ def to_dataset(r: dict, craft, g: hull.Geometry, *, panel_size: float, stride: i
     dof, sp, om = list(DOFS), list(SPEEDS), r["omega"]
     d4 = ("speed_knots", "omega", "influenced_dof", "radiating_dof")
     var = lambda dims, v, long_name, units: (dims, v, {"long_name": long_name, "units": units})
-    c = _stiffness(craft)
-    m = np.diag([craft["mass"], craft["pitch_inertia"]])
+    c = craft_mod.hydrostatic_stiffness(craft)
+    m = craft_mod.inertia_matrix(craft)
     ds = xr.Dataset(
         {
             "added_mass": var(d4, r["A_stf"], "added mass A_ij (report eqs 1-2)", _UNITS["added_mass"]),
@@ -284,11 +281,6 @@ def to_dataset(r: dict, craft, g: hull.Geometry, *, panel_size: float, stride: i
     return ds
 
 
-def _stiffness(craft) -> np.ndarray:
-    c35 = craft["hydrostatics.c35"]
-    return np.array([[craft["hydrostatics.c33"], c35], [c35, craft["hydrostatics.c55"]]])
-
-
 def _attrs(r: dict, g: hull.Geometry, *, panel_size: float, stride: int, seconds: float) -> dict:
     return {
         "title": "SWATH 6A (reconstructed) hydrodynamic database, heave and pitch, head seas",
@@ -312,9 +304,9 @@ def _attrs(r: dict, g: hull.Geometry, *, panel_size: float, stride: int, seconds
         "panel_size_m": panel_size, "nb_faces": r["nb_faces"], "frequency_stride": stride,
         "geometry": repr(g.as_dict()), "irregular_frequencies": "no lid: the first irregular frequency of the thin "
                                                                   "struts lies above omega_solved_max",
-        "build_seconds": round(seconds, 1), "swathlib_version": __version__, "git_commit": io.git_commit(),
-        "created_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        "build_seconds": round(seconds, 1),
         "capytaine_version": _capytaine_version(), "source": "swathlib.hydro.build_database",
+        **io.provenance(geometry=g.as_dict(), panel_size_m=panel_size, frequency_stride=stride),
     }
 
 
@@ -337,7 +329,7 @@ def build_database(out: Path | str | None = None, coarse: bool = False, progress
     g = craft_mod.geometry(craft)
     panel, stride = (COARSE_PANEL_SIZE, COARSE_STRIDE) if coarse else (PANEL_SIZE, 1)
     t0 = time.time()
-    r = compute(g, panel_size=panel, stride=stride, progress=progress, c=_stiffness(craft))
+    r = compute(g, panel_size=panel, stride=stride, progress=progress, c=craft_mod.hydrostatic_stiffness(craft))
     ds = to_dataset(r, craft, g, panel_size=panel, stride=stride, seconds=time.time() - t0)
     return io.write(ds, out)
 

@@ -19,8 +19,10 @@ import numpy as np
 import xarray as xr
 
 from . import __version__
+from .spectral import relative_phase
 
-__all__ = ["VARIABLES", "annotate", "provenance", "write", "read", "git_commit"]
+__all__ = ["VARIABLES", "annotate", "provenance", "write", "read", "git_commit", "atomic_write",
+           "frequency_dataset"]
 
 #: long_name and units of every variable and coordinate that swathlib writes.
 VARIABLES: dict[str, tuple[str, str]] = {
@@ -123,26 +125,42 @@ def _merge_complex(ds: xr.Dataset) -> xr.Dataset:
     return out.drop_vars("complex")
 
 
-def write(ds: xr.Dataset, path) -> Path:
-    """Write ``ds`` to netCDF at ``path`` atomically (a temporary file, then a rename).
+def atomic_write(path, content) -> Path:
+    """Write a file atomically: into a temporary file beside ``path``, then rename it over ``path``.
 
-    Complex variables are stored split into the ``complex`` dimension; attributes that netCDF
-    cannot hold (booleans, None) are converted to strings or integers.
+    ``content``: the text (str) or bytes of the file, or a function ``content(tmp_path)`` that writes
+    it (e.g. a netCDF writer). The file is readable by all (0644); on any error the temporary file
+    is removed and ``path`` is left as it was. The one atomic writer of swathlib (results, the craft
+    file, the fit, figures).
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    ds = _split_complex(annotate(ds))
-    ds.attrs = {k: _attr(v) for k, v in ds.attrs.items()}
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     os.close(fd)
     try:
-        ds.to_netcdf(tmp, engine="h5netcdf")
+        if callable(content):
+            content(tmp)
+        elif isinstance(content, bytes):
+            Path(tmp).write_bytes(content)
+        else:
+            Path(tmp).write_text(content)
         os.chmod(tmp, 0o644)          # mkstemp makes the file private; results are for everyone to read
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
     return path
+
+
+def write(ds: xr.Dataset, path) -> Path:
+    """Write ``ds`` to netCDF at ``path`` atomically (:func:`atomic_write`).
+
+    Complex variables are stored split into the ``complex`` dimension; attributes that netCDF
+    cannot hold (booleans, None) are converted to strings or integers.
+    """
+    ds = _split_complex(annotate(ds))
+    ds.attrs = {k: _attr(v) for k, v in ds.attrs.items()}
+    return atomic_write(path, lambda tmp: ds.to_netcdf(tmp, engine="h5netcdf"))
 
 
 def _attr(v):
@@ -162,3 +180,49 @@ def read(path) -> xr.Dataset:
         raise FileNotFoundError(f"{path}: no such file")
     with xr.open_dataset(path, engine="h5netcdf") as ds:
         return _merge_complex(ds.load())
+
+
+def frequency_dataset(omega, X, t, x, v=None, *, dof_names=None, dof_units=None, batch_dims=None,
+                      wave=None) -> xr.Dataset:
+    """The one layout of a frequency-domain result: NFD, time domain, equivalent linearization, linear.
+
+    Parameters
+    ----------
+    omega : (n,) bins, rad/s.  X : (..., n, d) complex amplitudes, x(t) = Re sum X exp(i omega t).
+    t : (nt,) s.  x, v : (..., d, nt) displacement and velocity over one period (v optional).
+    dof_names : default ``dof0, dof1, ...``;  dof_units : one string per DOF, for the ``units``.
+    batch_dims : names of the leading batch axes of X (default ``batch0, ...``).
+    wave : (n,) complex wave amplitudes; when given the phase is relative to the wave component at
+        each bin (NaN where there is none) and ``wave_amplitude(omega)`` is added.
+
+    Returns ``amplitude`` and ``phase`` (..., dof, omega), ``motion`` and ``velocity`` (..., dof, time),
+    coordinates ``omega``, ``dof``, ``time``.
+    """
+    X = np.asarray(X)
+    d, nb = X.shape[-1], X.ndim - 2
+    names = [f"dof{j}" for j in range(d)] if dof_names is None else list(dof_names)
+    batch = [f"batch{j}" for j in range(nb)] if batch_dims is None else list(batch_dims)
+    if len(names) != d or len(batch) != nb:
+        raise ValueError(f"need {d} dof_names and {nb} batch_dims, got {len(names)} and {len(batch)}")
+    u = "SI unit of each dof" if dof_units is None else ", ".join(f"{n}: {s}" for n, s in zip(names, dof_units))
+    XT = np.swapaxes(X, -1, -2)
+    fdims, tdims = (*batch, "dof", "omega"), (*batch, "dof", "time")
+    if wave is None:
+        phase = (fdims, np.angle(XT), {"units": "rad", "long_name":
+                 "phase of X, x(t) = Re sum |X| exp(i (omega t + phase))"})
+    else:
+        phase = (fdims, relative_phase(X, wave), dict(zip(("long_name", "units"), VARIABLES["phase"])))
+    data = {
+        "amplitude": (fdims, np.abs(XT), {"units": u, "long_name": "amplitude |X| of each bin"}),
+        "phase": phase,
+        "motion": (tdims, x, {"units": u, "long_name": "displacement over one period"}),
+    }
+    if v is not None:
+        data["velocity"] = (tdims, v, {"units": f"({u}) per second", "long_name": "velocity over one period"})
+    if wave is not None:
+        data["wave_amplitude"] = ("omega", np.abs(np.asarray(wave)),
+                                  dict(zip(("long_name", "units"), VARIABLES["wave_amplitude"])))
+    coords = {"omega": ("omega", omega, {"units": "rad/s", "long_name": "frequency bin"}),
+              "dof": ("dof", names, {"long_name": "degree of freedom"}),
+              "time": ("time", t, {"units": "s", "long_name": "time over one period"})}
+    return xr.Dataset(data, coords=coords)

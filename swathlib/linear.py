@@ -21,10 +21,10 @@ import numpy as np
 import xarray as xr
 
 from . import spectral
-from .io import annotate
+from .io import annotate, frequency_dataset
 
 __all__ = ["Coefficients", "k_terms", "transfer_matrix", "report_transfer_functions",
-           "to_numpy_convention", "receptance", "sine_wave_forcing", "response"]
+           "to_numpy_convention", "receptance", "complex_response", "sine_wave_forcing", "response"]
 
 
 @dataclass(frozen=True)
@@ -133,6 +133,24 @@ def receptance(c: Coefficients) -> np.ndarray:
     return np.linalg.inv(z)
 
 
+def complex_response(H, F):
+    """The linear response ``X = H F`` bin by bin (eq. 30; eq. 33 with the total force F).
+
+    ``H`` (..., n, d, d) receptance in numpy's convention, ``F`` (..., n, d) complex loads; leading
+    axes broadcast (a batch of realisations). Returns X (..., n, d). The one place where a
+    transfer matrix multiplies a force: NFD, equivalent linearization, the studies and the figures
+    call it.
+    """
+    H, F = np.asarray(H), np.asarray(F)
+    d = F.shape[-1]
+    if d > 4:
+        return (H @ F[..., None])[..., 0]
+    X = H[..., 0] * F[..., 0:1]   # column by column: faster than matmul for small d
+    for j in range(1, d):
+        X = X + H[..., j] * F[..., j:j + 1]
+    return X
+
+
 def sine_wave_forcing(grid: spectral.FrequencyGrid, omega_e, amplitude, load_amplitude, load_phase, wave_phase):
     """Complex loads on the FFT bins for sine waves ``a_i sin(omega_i t + gamma_i)`` (eqs 5-6, Appendix A).
 
@@ -161,25 +179,19 @@ def sine_wave_forcing(grid: spectral.FrequencyGrid, omega_e, amplitude, load_amp
     return f, wave
 
 
-def response(H, f_ext, grid: spectral.FrequencyGrid, wave=None, dof_names=("heave", "pitch")) -> xr.Dataset:
+def response(H, f_ext, grid: spectral.FrequencyGrid, wave=None, dof_names=("heave", "pitch"),
+             dof_units=("m", "rad")) -> xr.Dataset:
     """Linear steady-state response X = H F to loads on the FFT bins (eqs 5-6), as a Dataset.
 
-    ``H`` (n_bins, d, d) in numpy's convention; ``f_ext`` (n_bins, d). The phase is relative to the
-    wave component at each bin (NaN where there is none) when ``wave`` is given.
+    ``H`` (n_bins, d, d) in numpy's convention; ``f_ext`` (n_bins, d). The layout of every
+    frequency-domain result (:func:`swathlib.io.frequency_dataset`) plus the complex ``response``;
+    the phase is relative to the wave component at each bin (NaN where there is none) when ``wave``
+    is given.
     """
-    X = np.einsum("nij,nj->ni", H, f_ext)
-    ds = xr.Dataset(
-        {
-            "response": (("omega", "dof"), X),
-            "amplitude": (("dof", "omega"), np.abs(X).T),
-            "motion": (("dof", "time"), spectral.to_time(X.T, grid.n_time)),
-        },
-        coords={"omega": grid.omega, "dof": list(dof_names), "time": grid.t},
-    )
-    if wave is not None:
-        w = np.asarray(wave)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            rel = np.where(np.abs(w) > 0, np.angle(X.T / np.where(w == 0, 1, w)), np.nan)
-        ds["phase"] = (("dof", "omega"), rel)
-        ds["wave_amplitude"] = ("omega", np.abs(w))
+    X = complex_response(H, f_ext)
+    XT = X.T
+    ds = frequency_dataset(grid.omega, X, grid.t, spectral.to_time(XT, grid.n_time),
+                           spectral.to_time(1j * grid.omega * XT, grid.n_time),
+                           dof_names=dof_names, dof_units=dof_units, wave=wave)
+    ds["response"] = (("omega", "dof"), X)
     return annotate(ds)

@@ -73,12 +73,13 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.optimize
 
-from .spectral import to_freq, to_time
+from .linear import complex_response as _mv   # X = H F per bin (eq. 33), written once in linear
+from .spectral import FrequencyGrid, to_freq, to_time
 
 __all__ = ["solve", "NFDResult", "ConvergenceError", "loop_gain", "tangent_linearization",
            "residual_norm", "METHODS", "DEFAULT_METHOD"]
 
-log = logging.getLogger(__name__)
+LOG = logging.getLogger(__name__)
 
 #: The methods of :func:`solve`.
 METHODS = ("fixed_point", "report", "anderson", "newton_krylov")
@@ -127,17 +128,6 @@ class ConvergenceError(RuntimeError):
 # ---------------------------------------------------------------------------------------------
 # the shared pieces
 # ---------------------------------------------------------------------------------------------
-
-def _mv(M, X):
-    """Per-bin matrix-vector product ``M @ X``: M (..., n, d, d), X (..., n, d)."""
-    d = X.shape[-1]
-    if d > 4:
-        return (M @ X[..., None])[..., 0]
-    Y = M[..., 0] * X[..., 0:1]   # column by column: faster than matmul for small d
-    for j in range(1, d):
-        Y = Y + M[..., j] * X[..., j:j + 1]
-    return Y
-
 
 def _bin_norms(Z):
     """2-norm over the bins of each DOF: Z (..., n, d) -> (..., d)."""
@@ -191,12 +181,7 @@ class _System:
 
     def __init__(self, omega, H, f_ext, force):
         omega = np.asarray(omega, dtype=float)
-        if omega.ndim != 1 or omega.size < 2:
-            raise ValueError("omega must be a 1-D array of at least 2 bins k*d_omega, k = 0..n-1")
-        d_omega = omega[1] - omega[0]
-        if not (d_omega > 0 and np.allclose(omega, np.arange(omega.size) * d_omega,
-                                            rtol=1e-9, atol=1e-12 * d_omega)):
-            raise ValueError("omega must be the uniform bins k*d_omega, k = 0..n-1, starting at 0")
+        grid = FrequencyGrid.from_bins(omega)
         H, f_ext = np.asarray(H, dtype=complex), np.asarray(f_ext, dtype=complex)
         n = omega.size
         if f_ext.ndim < 2 or f_ext.shape[-2] != n:
@@ -207,8 +192,8 @@ class _System:
         if not (np.all(np.isfinite(H)) and np.all(np.isfinite(f_ext))):
             raise ValueError("H and f_ext must be finite")
         self.batch_shape = np.broadcast_shapes(H.shape[:-3], f_ext.shape[:-2])
-        self.omega, self.n, self.d, self.n_time = omega, n, d, 2 * (n - 1)
-        self.t = np.arange(self.n_time) * (2.0 * np.pi / d_omega / self.n_time)
+        self.omega, self.n, self.d, self.n_time = omega, n, d, grid.n_time
+        self.t = grid.t
         self.H, self.force = H, force
         self.f_ext = np.broadcast_to(f_ext, self.batch_shape + (n, d))
         self.iw = 1j * omega[:, None]
@@ -405,8 +390,8 @@ def tangent_linearization(omega, force, X):
     G : ndarray, complex, (..., n, d, d), force per unit displacement.
     """
     omega = np.asarray(omega, dtype=float)
-    n_time = 2 * (omega.size - 1)
-    t = np.arange(n_time) * (2 * np.pi / omega[1] / n_time)
+    grid = FrequencyGrid.from_bins(omega)
+    n_time, t = grid.n_time, grid.t
     XT = np.swapaxes(np.asarray(X, dtype=complex), -1, -2)
     x, v = to_time(XT, n_time), to_time(1j * omega * XT, n_time)
     f = np.asarray(force(t, x, v), dtype=float)
@@ -658,7 +643,7 @@ def solve(omega, H, f_ext, force, *, method=DEFAULT_METHOD, G=None, tol=1e-8, ma
     split = _initial_split(sys, X0, G, method)
     ev = _IMPLEMENTATIONS[method](sys, X0, split, opts, mon)
     seconds = time.perf_counter() - start
-    log.debug("nfd.solve %s: %d iterations, residual %.2e, %.2f ms", method, len(mon.eps) - 1,
+    LOG.debug("nfd.solve %s: %d iterations, residual %.2e, %.2f ms", method, len(mon.eps) - 1,
               mon.eps[-1], 1e3 * seconds)
     return NFDResult(omega=sys.omega, X=ev.X, t=sys.t, x=ev.x, v=ev.v, f=ev.f,
                      residuals=np.asarray(mon.eps), method=method, tol=float(tol),
@@ -725,44 +710,22 @@ def _netcdf_attr(value):
 
 
 def _to_dataset(res, dof_names, dof_units, batch_dims):
-    """Amplitude, phase and motion per DOF, the residual history and the settings.
+    """The layout of every frequency-domain result (:func:`swathlib.io.frequency_dataset`), the
+    force over one period, the residual history and the settings."""
+    from .io import frequency_dataset
 
-    ``dof_names`` default ``dof0, dof1, ...``; ``dof_units`` (one string per DOF) go into the
-    ``units`` attributes; leading batch axes are named ``batch_dims`` (default ``batch0, ...``).
-    """
-    import xarray as xr
-
-    d = res.X.shape[-1]
-    nb = res.X.ndim - 2
-    dof_names = [f"dof{j}" for j in range(d)] if dof_names is None else list(dof_names)
-    batch_dims = [f"batch{j}" for j in range(nb)] if batch_dims is None else list(batch_dims)
-    if len(dof_names) != d or len(batch_dims) != nb:
-        raise ValueError(f"need {d} dof_names and {nb} batch_dims")
-    u = "SI unit of each dof" if dof_units is None else ", ".join(
-        f"{n}: {s}" for n, s in zip(dof_names, dof_units))
-    X = np.swapaxes(res.X, -1, -2)
-    fdims, tdims = (*batch_dims, "dof", "omega"), (*batch_dims, "dof", "time")
-    data = {
-        "amplitude": (fdims, np.abs(X), {"units": u, "long_name": "amplitude |X| of each bin"}),
-        "phase": (fdims, np.angle(X), {"units": "rad", "long_name":
-                  "phase of X, x(t) = Re sum |X| exp(i (omega t + phase))"}),
-        "motion": (tdims, res.x, {"units": u, "long_name": "displacement over one period"}),
-        "velocity": (tdims, res.v, {"units": f"({u}) per second", "long_name":
-                     "velocity over one period"}),
-        "force_nl": (tdims, res.f, {"units": f"force of each dof per {u}", "long_name":
-                     "motion-dependent force F_NL(t) over one period"}),
-        "residual": (("iteration",), res.residuals, {"units": "1", "long_name":
-                     "NFD residual max_j ||X_j - Y_j|| / max(||X_j||, ||Y_j||), "
-                     "Y = H (F_EXT + F_NL(X)) (eq. 28)"}),
-    }
-    coords = {"omega": ("omega", res.omega, {"units": "rad/s", "long_name": "frequency bin"}),
-              "dof": ("dof", dof_names, {"long_name": "degree of freedom"}),
-              "time": ("time", res.t, {"units": "s", "long_name": "time over one period"}),
-              "iteration": ("iteration", np.arange(len(res.residuals)),
-                            {"units": "1", "long_name": "NFD iteration"})}
+    ds = frequency_dataset(res.omega, res.X, res.t, res.x, res.v, dof_names=dof_names, dof_units=dof_units,
+                           batch_dims=batch_dims)
+    u = ds["motion"].attrs["units"]
+    ds["force_nl"] = (ds["motion"].dims, res.f, {"units": f"force of each dof per {u}", "long_name":
+                      "motion-dependent force F_NL(t) over one period"})
+    ds["residual"] = (("iteration",), res.residuals, {"units": "1", "long_name":
+                      "NFD residual max_j ||X_j - Y_j|| / max(||X_j||, ||Y_j||), Y = H (F_EXT + F_NL(X)) (eq. 28)"})
+    ds = ds.assign_coords(iteration=("iteration", np.arange(len(res.residuals)),
+                                     {"units": "1", "long_name": "NFD iteration"}))
     attrs = {"method": res.method, "tol": res.tol, "iterations": res.iterations,
              "converged": int(res.converged), "max_iter": res.max_iter,
              "n_force_calls": res.n_force_calls, "G_source": res.G_source,
              "solve_seconds": res.seconds, "n_time": res.t.size,
              **{f"option_{k}": _netcdf_attr(v) for k, v in res.options.items()}}
-    return xr.Dataset(data, coords=coords, attrs=attrs)
+    return ds.assign_attrs(attrs)

@@ -33,7 +33,7 @@ from . import eqlin, forces, hull, hydro, io, linear, nfd, report, seaway, spect
 from .constants import DEG, KNOT
 from .controller import FinController
 
-__all__ = ["Scenario", "SCENARIOS", "Problem", "build", "solve_nfd", "method_survey", "run", "RESULTS_DIR",
+__all__ = ["Scenario", "SCENARIOS", "Problem", "build", "solve_nfd", "solve_eqlin", "method_survey", "run", "RESULTS_DIR",
            "heave_resonance", "eqlin_discrepancy", "resonance_comparison", "load_results", "summary",
            "eqlin_experiment", "seed_spread", "sensitivity"]
 
@@ -159,8 +159,9 @@ def _elements(craft, drag_scale: float) -> forces.Elements:
                            el.drag_coefficient * drag_scale, el.fin_index)
 
 
-def _coefficients(ds: xr.Dataset, speed_knots: float, grid: spectral.FrequencyGrid) -> linear.Coefficients:
-    """Coefficients of the database on the FFT bins (the database is stored on the 512-sample grid)."""
+def _coefficients(ds: xr.Dataset, speed_knots: float, grid: spectral.FrequencyGrid, craft) -> linear.Coefficients:
+    """Coefficients on the FFT bins: A and B of the database (stored on the 512-sample grid), the inertia
+    and the restoring coefficients of the craft file (the one source of the mass properties)."""
     c = linear.Coefficients.from_hydro(ds, speed_knots)
     k = np.rint(c.omega / grid.d_omega)
     if not np.allclose(c.omega, k * grid.d_omega, rtol=0, atol=1e-9) or c.omega[-1] < grid.nyquist - 1e-9:
@@ -168,32 +169,51 @@ def _coefficients(ds: xr.Dataset, speed_knots: float, grid: spectral.FrequencyGr
                          f"{c.omega[1]:.4g}: n_time={grid.n_time} needs {grid.nyquist:.4g} rad/s; use n_time <= "
                          f"{2 * (len(c.omega) - 1)} or rebuild the database")
     idx = np.searchsorted(k, np.arange(grid.n_bins))
-    return linear.Coefficients(grid.omega, c.inertia, c.added_mass[idx], c.damping[idx], c.stiffness)
+    return linear.Coefficients(grid.omega, craft_mod.inertia_matrix(craft), c.added_mass[idx], c.damping[idx],
+                               craft_mod.hydrostatic_stiffness(craft))
 
 
-def build(scenario: Scenario | str, *, craft=None, hydro_ds: xr.Dataset | None = None) -> Problem:
-    """The NFD problem of a scenario: grid, H, F_EXT, force model (eqs 28-32)."""
+def build(scenario: Scenario | str, *, craft=None, hydro_ds: xr.Dataset | None = None, phase=None,
+          speed_knots: float | None = None) -> Problem:
+    """The NFD problem of a scenario: grid, H, F_EXT, force model (eqs 28-32), from Appendix A.
+
+    Parameters
+    ----------
+    scenario : Scenario or the name of one of :data:`SCENARIOS`
+    craft, hydro_ds : the craft description and the hydrodynamic database (default: load them). The
+        inertia and the restoring coefficients come from the craft, A and B from the database.
+    phase : (..., m) array, optional
+        The random phases gamma_i instead of the scenario's seed; leading axes are a batch of
+        realisations (the NFD solver takes them at once).
+    speed_knots : float, optional
+        The craft's speed when it is not the scenario's (any speed >= 0, for the studies): the
+        database's own model at that speed (:func:`swathlib.hydro.at_speed`) and the sine-wave
+        amplitudes of the spectrum at that speed, on the encounter frequencies and with the loads of
+        the scenario's table.
+    """
     scn = SCENARIOS[scenario] if isinstance(scenario, str) else scenario
     craft = craft or craft_mod.load()
     hydro_ds = hydro_ds if hydro_ds is not None else hydro.load()
+    s = float(scn.speed_knots if speed_knots is None else speed_knots)
+    if not (math.isfinite(s) and s >= 0):
+        raise ValueError(f"speed_knots must be >= 0, got {speed_knots!r}")
     table = report.appendix_a(scn.speed_knots)
     we = table.omega_e.values
     grid = spectral.FrequencyGrid.for_frequencies(we, n_time=scn.n_time)
-    if math.isclose(scn.h13, report.H13_SEA_STATE_6):
+    if s == float(scn.speed_knots) and math.isclose(scn.h13, report.H13_SEA_STATE_6):
         amplitude = table.amplitude_corrected.values
     else:
-        amplitude = seaway.sine_wave_amplitudes(scn.h13, we, scn.speed_knots)
-    phase = seaway.random_phases(we.size, scn.seed)
+        amplitude = seaway.sine_wave_amplitudes(scn.h13, we, s)
+    phase = seaway.random_phases(we.size, scn.seed) if phase is None else np.asarray(phase, dtype=float)
     if scn.wave_components:
         amplitude = np.where(np.isin(np.arange(1, we.size + 1), scn.wave_components), amplitude, 0.0)
     loads = np.stack([table.force_amplitude.values, table.moment_amplitude.values], -1)
     phases = np.stack([table.force_phase.values, table.moment_phase.values], -1)
     f_ext, wave = linear.sine_wave_forcing(grid, we, amplitude, loads, phases, phase)
-    coeffs = _coefficients(hydro_ds, scn.speed_knots, grid)
+    coeffs = _coefficients(hydro_ds if speed_knots is None else hydro.at_speed(hydro_ds, s), s, grid, craft)
     elements = _elements(craft, scn.drag_scale)
-    speed = scn.speed_knots * KNOT
-    waves = forces.Waves.head_seas(amplitude, we, speed, phase)
-    model = forces.ViscousForces(elements, waves, speed, grid.t, controller=scn.fin_controller)
+    waves = forces.Waves.head_seas(amplitude, we, s * KNOT, phase)
+    model = forces.ViscousForces(elements, waves, s * KNOT, grid.t, controller=scn.fin_controller)
     extra = {"craft_path": str(getattr(craft, "path", "")),
              "hydro_git_commit": str(hydro_ds.attrs.get("git_commit", "unknown")),
              "hydro_created_utc": str(hydro_ds.attrs.get("created_utc", hydro_ds.attrs.get("created", "unknown")))}
@@ -238,20 +258,11 @@ def method_survey(problem: Problem, methods=nfd.METHODS, tol: float = 1e-8) -> d
     return out
 
 
-def _wave_relative_phase(X: np.ndarray, wave: np.ndarray) -> np.ndarray:
-    """Phase of each DOF relative to the wave component at its bin, (d, n); NaN where there is none."""
-    has = np.abs(wave) > 0
-    rel = np.full(X.T.shape, np.nan)
-    rel[:, has] = np.angle(X.T[:, has] / wave[has])
-    return rel
-
-
 def _fin_series(problem: Problem, X: np.ndarray):
     """Fin order and fin angle over one period for the motion X (the controller's periodic state)."""
     v = spectral.to_time(1j * problem.grid.omega * X.T, problem.grid.n_time)
     x = spectral.to_time(X.T, problem.grid.n_time)
-    problem.force(problem.grid.t, x, v)
-    return problem.force.fin_order, problem.force.fin_angle
+    return problem.force.fin_series(problem.grid.t, x, v)
 
 
 def _time_domain(problem: Problem, tol: float, progress):
@@ -259,9 +270,11 @@ def _time_domain(problem: Problem, tol: float, progress):
                                tol=tol, progress=progress)
 
 
-def _eqlin(problem: Problem, method: str):
+def solve_eqlin(problem: Problem, method: str = "describing_function"):
+    """Equivalent linearization of the problem (:func:`swathlib.eqlin.solve_model`); None with the
+    controller, which the linear program cannot take (report)."""
     if problem.scenario.controller:
-        return None                  # the linear program cannot take the controller (report)
+        return None
     return eqlin.solve_model(problem.coefficients, problem.grid, problem.f_ext, problem.force, method=method)
 
 
@@ -283,7 +296,7 @@ def resonance_comparison(problem: Problem) -> dict:
     """NFD and describing-function equivalent linearization at the heave resonance of one problem."""
     X = solve_nfd(problem).X
     k = heave_resonance(X, problem.wave)
-    el = _eqlin(problem, "describing_function")
+    el = solve_eqlin(problem, "describing_function")
     return {"k": k, "omega": float(problem.grid.omega[k]), "nfd_heave": float(abs(X[k, 0])),
             "discrepancy": eqlin_discrepancy(X, None if el is None else el.X, k)}
 
@@ -296,8 +309,8 @@ def run(scenario: Scenario | str, *, craft=None, hydro_ds=None, td_tol: float = 
     res = solve_nfd(problem)
     survey = method_survey(problem)
     td = _time_domain(problem, td_tol, progress)
-    el = _eqlin(problem, "describing_function")
-    el_s = _eqlin(problem, "stochastic")
+    el = solve_eqlin(problem, "describing_function")
+    el_s = solve_eqlin(problem, "stochastic")
     nan_X = np.full_like(res.X, np.nan)
     Xs = [res.X, td.X, el.X if el is not None else nan_X]
     xs = [res.x, td.x, el.x if el is not None else np.full_like(res.x, np.nan)]
@@ -305,7 +318,7 @@ def run(scenario: Scenario | str, *, craft=None, hydro_ds=None, td_tol: float = 
     ds = xr.Dataset(
         {
             "amplitude": (("simulation", "dof", "omega"), np.stack([np.abs(X).T for X in Xs])),
-            "phase": (("simulation", "dof", "omega"), np.stack([_wave_relative_phase(X, problem.wave) for X in Xs])),
+            "phase": (("simulation", "dof", "omega"), np.stack([spectral.relative_phase(X, problem.wave) for X in Xs])),
             "motion": (("simulation", "dof", "time"), np.stack(xs)),
             "wave_amplitude": ("omega", np.abs(problem.wave)),
             "wave_phase": ("omega", np.where(np.abs(problem.wave) > 0, np.angle(problem.wave) + np.pi / 2, np.nan)),
@@ -475,7 +488,7 @@ def eqlin_experiment(name: str = "scenario3") -> pd.DataFrame:
         nfd_amp = abs(solve_nfd(p).X[k, 0])
         row = {"sea": label, "NFD heave (m)": nfd_amp}
         for method, short in (("describing_function", "describing fn."), ("stochastic", "stochastic")):
-            el = abs(_eqlin(p, method).X[k, 0])
+            el = abs(solve_eqlin(p, method).X[k, 0])
             row[f"{short} (m)"] = el
             row[f"{short} vs NFD (%)"] = 100 * (el - nfd_amp) / nfd_amp
         rows.append(row)

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["FrequencyGrid", "GridError", "to_time", "to_freq"]
+__all__ = ["FrequencyGrid", "GridError", "to_time", "to_freq", "sine_amplitude", "relative_phase"]
 
 
 class GridError(ValueError):
@@ -120,6 +120,21 @@ class FrequencyGrid:
                 f"{2 * math.ceil(2 * f.max() / d_omega)}")
         return grid
 
+    @classmethod
+    def from_bins(cls, omega, *, name: str = "omega") -> "FrequencyGrid":
+        """The grid whose bins are ``omega`` = k d_omega, k = 0 .. n-1 (n_time = 2 (n - 1)).
+
+        The one place that rebuilds a grid from the bins a solver is given; raises
+        :class:`GridError` (naming ``name``) if they are not uniform from 0.
+        """
+        omega = np.asarray(omega, dtype=float)
+        d_omega = float(omega[1] - omega[0]) if omega.ndim == 1 and omega.size >= 2 else 0.0
+        if omega.ndim != 1 or omega.size < 3 or not (d_omega > 0) \
+                or not np.allclose(omega, np.arange(omega.size) * d_omega, rtol=1e-9, atol=1e-12 * d_omega):
+            raise GridError(f"{name} must be the FFT bins k*d_omega, k = 0..n-1 (uniform bins starting at 0, "
+                            "at least 3), e.g. FrequencyGrid.omega")
+        return cls(d_omega, 2 * (omega.size - 1))
+
     @property
     def n_bins(self) -> int:
         return self.n_time // 2 + 1
@@ -181,3 +196,15 @@ def sine_amplitude(amplitude, phase):
     its wave loads as sines (Appendix A), so every table enters the FFT grid through this function.
     """
     return np.asarray(amplitude) * np.exp(1j * (np.asarray(phase) - np.pi / 2))
+
+
+def relative_phase(X, wave):
+    """Phase of each DOF relative to the wave component at its bin, (..., d, n) rad; NaN where there is none.
+
+    ``X`` (..., n, d) complex motion amplitudes, ``wave`` (n,) complex wave amplitudes on the same bins.
+    """
+    XT, wave = np.swapaxes(np.asarray(X), -1, -2), np.asarray(wave)
+    has = np.abs(wave) > 0
+    rel = np.full(XT.shape, np.nan)
+    rel[..., has] = np.angle(XT[..., has] / wave[has])
+    return rel

@@ -58,7 +58,7 @@ __all__ = ["build_point", "solve_point", "convergence_map", "predicted_fixed_poi
            "ensembles", "ensemble_realization", "seed_point", "sweep_timing", "loop_gain_at", "significant_amplitude",
            "load", "main", "GAMMA", "MAP_AXES"]
 
-log = logging.getLogger(__name__)
+LOG = logging.getLogger(__name__)
 
 #: The report's controller gain gamma, rad per m/s (:class:`swathlib.controller.FinController`).
 GAMMA = FinController.gain
@@ -81,16 +81,6 @@ MAP_FILE, ENSEMBLE_FILE = "convergence_map.nc", "ensembles.nc"
 def _inputs():
     """The craft and the hydrodynamic database, loaded once per process."""
     return craft_mod.load(), hydro.load()
-
-
-@functools.lru_cache(maxsize=64)
-def _receptance(speed_knots: float, n_time: int):
-    """Coefficients and H at any speed on the grid of the table used there (cached)."""
-    _, ds = _inputs()
-    table = report.appendix_a(_table_speed(speed_knots))
-    grid = spectral.FrequencyGrid.for_frequencies(table.omega_e.values, n_time=n_time)
-    c = scenarios._coefficients(hydro.at_speed(ds, speed_knots), speed_knots, grid)
-    return grid, c, linear.receptance(c)
 
 
 def _table_speed(speed_knots: float) -> float:
@@ -120,30 +110,16 @@ def build_point(speed_knots=10.0, h13=report.H13_SEA_STATE_6, gain=0.0, drag_sca
     At 0 and 10 kn, open loop and the report's H1/3 this is the scenario's problem (same H, loads
     and phases; the amplitudes are the spectrum's, not the printed ones, unless h13 = 4.57 m).
     """
-    craft, _ = _inputs()
+    craft, ds = _inputs()
     s = float(speed_knots)
     if not (math.isfinite(s) and s >= 0):
         raise ValueError(f"speed_knots must be >= 0, got {speed_knots!r}")
-    table = report.appendix_a(_table_speed(s))
-    we = table.omega_e.values
-    grid, coeffs, H = _receptance(s, int(n_time))
-    if s == _table_speed(s) and math.isclose(h13, report.H13_SEA_STATE_6):
-        amplitude = table.amplitude_corrected.values
-    else:
-        amplitude = seaway.sine_wave_amplitudes(h13, we, s)
-    if phase is None:
-        phase = seaway.random_phases(we.size, int(seed))
-    loads = np.stack([table.force_amplitude.values, table.moment_amplitude.values], -1)
-    phases = np.stack([table.force_phase.values, table.moment_phase.values], -1)
-    f_ext, wave = linear.sine_wave_forcing(grid, we, amplitude, loads, phases, phase)
-    elements = scenarios._elements(craft, float(drag_scale))
-    controller = FinController(gain=gain * GAMMA) if (gain > 0 and s > 0) else None
-    waves = forces.Waves.head_seas(amplitude, we, s * KNOT, phase)
-    model = forces.ViscousForces(elements, waves, s * KNOT, grid.t, controller=controller)
-    scn = scenarios.Scenario("study", _table_speed(s), h13=h13, seed=int(seed), controller=controller is not None,
+    controller = gain > 0 and s > 0
+    scn = scenarios.Scenario("study", _table_speed(s), h13=h13, seed=int(seed), controller=controller,
                              gain=gain * GAMMA, n_time=int(n_time), drag_scale=float(drag_scale))
-    return scenarios.Problem(scn, grid, table, amplitude, np.asarray(phase), wave, f_ext, coeffs, H, elements,
-                             waves, model, {"speed_knots": s, "gain_gamma": float(gain)})
+    p = scenarios.build(scn, craft=craft, hydro_ds=ds, phase=phase, speed_knots=s)
+    p.extra = {"speed_knots": s, "gain_gamma": float(gain)}
+    return p
 
 
 def significant_amplitude(X) -> np.ndarray:
@@ -168,7 +144,7 @@ def loop_gain_at(problem: scenarios.Problem, X=None) -> float:
     """rho = max over bins of the spectral radius of H G, G the tangent linearization at X
     (default: the first iterate H F_EXT, where every method starts)."""
     if X is None:
-        X = np.einsum("...nij,...nj->...ni", problem.H, problem.f_ext)
+        X = linear.complex_response(problem.H, problem.f_ext)
     G = nfd.tangent_linearization(problem.grid.omega, problem.force, X)
     return nfd.loop_gain(problem.H, G)
 
@@ -375,30 +351,21 @@ def predicted_fixed_point(ds: xr.Dataset) -> xr.DataArray:
 def _ensemble_one(name: str, n: int, batch: int, first_seed: int = 1000):
     """n realisations of a scenario: NFD batched (``batch`` per solve), eqlin per realisation."""
     scn = scenarios.SCENARIOS[name]
-    base = scenarios.build(scn)
+    craft, ds = _inputs()
+    base = scenarios.build(scn, craft=craft, hydro_ds=ds)
     rng = np.random.default_rng(first_seed)
     phases = seaway.random_phases(base.amplitude.size, rng, size=n)
-    we = base.table.omega_e.values
-    loads = np.stack([base.table.force_amplitude.values, base.table.moment_amplitude.values], -1)
-    lph = np.stack([base.table.force_phase.values, base.table.moment_phase.values], -1)
     X = np.empty((n, base.grid.n_bins, 2), complex)
     t0 = time.perf_counter()
     for i in range(0, n, batch):
-        ph = phases[i:i + batch]
-        f_ext, _ = linear.sine_wave_forcing(base.grid, we, base.amplitude, loads, lph, ph)
-        waves = forces.Waves.head_seas(base.amplitude, we, base.force.speed, ph)
-        model = forces.ViscousForces(base.elements, waves, base.force.speed, base.grid.t,
-                                     controller=scn.fin_controller)
-        X[i:i + batch] = nfd.solve(base.grid.omega, base.H, f_ext, model).X
+        p = scenarios.build(scn, craft=craft, hydro_ds=ds, phase=phases[i:i + batch])
+        X[i:i + batch] = nfd.solve(p.grid.omega, p.H, p.f_ext, p.force).X
     nfd_seconds = time.perf_counter() - t0
     X_el = np.full_like(X, np.nan)
     if not scn.controller:
         for r in range(n):
-            p = dataclasses.replace(base, phase=phases[r])
-            p.f_ext, p.wave = linear.sine_wave_forcing(base.grid, we, base.amplitude, loads, lph, phases[r])
-            p.waves = forces.Waves.head_seas(base.amplitude, we, base.force.speed, phases[r])
-            p.force = forces.ViscousForces(base.elements, p.waves, base.force.speed, base.grid.t)
-            X_el[r] = scenarios._eqlin(p, "describing_function").X
+            p = scenarios.build(scn, craft=craft, hydro_ds=ds, phase=phases[r])
+            X_el[r] = scenarios.solve_eqlin(p, "describing_function").X
     k = np.array([scenarios.heave_resonance(X[r], base.wave) for r in range(n)])
     a_nfd = np.abs(X[np.arange(n), k, 0])
     a_el = np.abs(X_el[np.arange(n), k, 0])
@@ -469,18 +436,10 @@ def _seed1_discrepancy(name: str) -> float:
 
 def ensemble_realization(ds: xr.Dataset, name: str, r: int) -> scenarios.Problem:
     """The problem of realisation ``r`` of scenario ``name`` in an ensembles dataset (for checks)."""
-    phases = seaway.random_phases(scenarios.build(name).amplitude.size,
-                                  np.random.default_rng(int(ds.attrs["phase_generator_seed"])), size=r + 1)[r]
-    base = scenarios.build(name)
-    we = base.table.omega_e.values
-    loads = np.stack([base.table.force_amplitude.values, base.table.moment_amplitude.values], -1)
-    lph = np.stack([base.table.force_phase.values, base.table.moment_phase.values], -1)
-    base.phase = phases
-    base.f_ext, base.wave = linear.sine_wave_forcing(base.grid, we, base.amplitude, loads, lph, phases)
-    base.waves = forces.Waves.head_seas(base.amplitude, we, base.force.speed, phases)
-    base.force = forces.ViscousForces(base.elements, base.waves, base.force.speed, base.grid.t,
-                                      controller=base.scenario.fin_controller)
-    return base
+    n_waves = report.appendix_a(scenarios.SCENARIOS[name].speed_knots).sizes["omega_e"]
+    phases = seaway.random_phases(n_waves, np.random.default_rng(int(ds.attrs["phase_generator_seed"])), size=r + 1)[r]
+    craft, hydro_ds = _inputs()
+    return scenarios.build(name, craft=craft, hydro_ds=hydro_ds, phase=phases)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -76,9 +76,9 @@ from . import forces, spectral
 from .linear import Coefficients
 
 __all__ = ["RadiationKernel", "radiation_kernel", "simulate", "TimeDomainResult",
-           "NotPeriodicError", "half_cosine_ramp", "agreement", "fastest_settings", "benchmark"]
+           "NotPeriodicError", "half_cosine_ramp", "agreement", "fastest_settings"]
 
-log = logging.getLogger(__name__)
+LOG = logging.getLogger(__name__)
 
 # cubic Lagrange weights at s = 1/2 on the nodes -2, -1, 0, 1 (the memory force at the half-step)
 _HALF_STEP_WEIGHTS = np.array([0.0625, -0.3125, 0.9375, 0.3125])
@@ -170,13 +170,9 @@ class RadiationKernel:
 
 
 def _check_bins(omega) -> tuple[float, int]:
-    omega = np.asarray(omega, dtype=float)
-    d_omega = omega[1] - omega[0] if omega.size > 2 else 0.0
-    if omega.ndim != 1 or omega.size < 3 or not (d_omega > 0) or not np.allclose(
-            omega, np.arange(omega.size) * d_omega, rtol=1e-9, atol=1e-12 * d_omega):
-        raise ValueError("the coefficients must be given on the FFT bins k d_omega, k = 0 .. n_time/2 "
-                         "(e.g. data/swath6a_hydro.nc, or interpolate them onto FrequencyGrid.omega)")
-    return d_omega, 2 * (omega.size - 1)
+    grid = spectral.FrequencyGrid.from_bins(omega, name="the coefficients' omega (data/swath6a_hydro.nc, or "
+                                                        "coefficients interpolated onto FrequencyGrid.omega)")
+    return grid.d_omega, grid.n_time
 
 
 def _added_mass_inf(coeffs: Coefficients, choice):
@@ -278,7 +274,7 @@ class _ElementStepper:
 
     def __init__(self, model: forces.ViscousForces, controller_fins=()):
         el, self.speed, self.rho = model.elements, model.speed, model.rho
-        fins = el.is_fin & ~(self.speed == 0 and _fins_removed(model))
+        fins = el.is_fin & (not model.fins_removed)
         self.hull, self.fin = np.flatnonzero(~el.is_fin), np.flatnonzero(fins)
         self.hx, self.fx = el.x[self.hull], el.x[self.fin]
         self.h_args = (el.area[self.hull], el.lift_coefficient[self.hull], el.drag_coefficient[self.hull])
@@ -300,29 +296,12 @@ class _ElementStepper:
         return np.array([heave, pitch])
 
 
-def _fins_removed(model: forces.ViscousForces) -> bool:
-    """Whether a zero-speed model dropped its fins (``zero_speed_fins='off'``).
-
-    Probed through the public ``breakdown``: a unit heave velocity in still water gives every
-    fin that is kept a cross-flow drag.
-    """
-    if not np.any(model.elements.is_fin):
-        return False
-    probe = forces.ViscousForces(model.elements, None, model.speed, [0.0], rho=model.rho,
-                                 zero_speed_fins="drag")
-    kept = probe.breakdown(0.0, np.zeros(2), np.array([1.0, 0.0])).total[model.elements.is_fin]
-    ours = model.breakdown(0.0, np.zeros(2), np.array([1.0, 0.0])).total[model.elements.is_fin]
-    return bool(np.all(ours == 0) and np.any(kept != 0))
-
-
 def _element_wave_tables(model, grid, n_fine):
     """Orbital velocities (u_x, u_z) at every element on one period of n_fine samples, per group."""
-    from .eqlin import orbital_velocity_spectrum  # the one place that maps the waves onto the bins
-
     if model.waves is None:
         z = np.zeros((n_fine, len(model.elements)))
         return z, z
-    ux, uz = orbital_velocity_spectrum(model.waves, model.elements, grid)
+    ux, uz = forces.orbital_velocity_spectrum(model.waves, model.elements, grid)
     return _on_fine_grid(ux, n_fine), _on_fine_grid(uz, n_fine)
 
 
@@ -378,7 +357,9 @@ class TimeDomainResult:
         """
         import xarray as xr
 
-        ds = _frequency_dataset(self.omega, self.X, self.t, self.x, self.v, dof_names, dof_units)
+        from .io import frequency_dataset
+
+        ds = frequency_dataset(self.omega, self.X, self.t, self.x, self.v, dof_names=dof_names, dof_units=dof_units)
         ds["periodicity"] = ("check", self.periodicity, {"units": "1", "long_name":
                              "max over DOFs of max|x_p - x_(p-1)| / max|x_p| over the last two periods"})
         if self.fin_angle is not None:
@@ -389,29 +370,6 @@ class TimeDomainResult:
                          "solve_seconds": self.seconds, "n_time": self.t.size,
                          **{k: (int(v) if isinstance(v, bool) else v) for k, v in self.settings.items()}})
         return xr.Dataset(ds.data_vars, coords=ds.coords, attrs=ds.attrs)
-
-
-def _frequency_dataset(omega, X, t, x, v, dof_names, dof_units):
-    """The variables and coordinates that the NFD, time-domain and eqlin results share."""
-    import xarray as xr
-
-    d = X.shape[-1]
-    names = [f"dof{j}" for j in range(d)] if dof_names is None else list(dof_names)
-    if len(names) != d:
-        raise ValueError(f"need {d} dof_names, got {len(names)}")
-    u = "SI unit of each dof" if dof_units is None else ", ".join(f"{n}: {s}" for n, s in zip(names, dof_units))
-    XT = np.swapaxes(X, -1, -2)
-    data = {
-        "amplitude": (("dof", "omega"), np.abs(XT), {"units": u, "long_name": "amplitude |X| of each bin"}),
-        "phase": (("dof", "omega"), np.angle(XT), {"units": "rad", "long_name":
-                  "phase of X, x(t) = Re sum |X| exp(i (omega t + phase))"}),
-        "motion": (("dof", "time"), x, {"units": u, "long_name": "displacement over one period"}),
-        "velocity": (("dof", "time"), v, {"units": f"({u}) per second", "long_name": "velocity over one period"}),
-    }
-    coords = {"omega": ("omega", omega, {"units": "rad/s", "long_name": "frequency bin"}),
-              "dof": ("dof", names, {"long_name": "degree of freedom"}),
-              "time": ("time", t, {"units": "s", "long_name": "time over one period"})}
-    return xr.Dataset(data, coords=coords)
 
 
 def _default_substeps(grid, controller, substeps):
@@ -521,7 +479,7 @@ def simulate(coeffs: Coefficients, grid: spectral.FrequencyGrid, f_ext, *, visco
     start = time.perf_counter()
     out = run.march(float(tol), int(max_periods), check_every, progress)
     seconds = time.perf_counter() - start
-    log.debug("time domain: %.3g periods, %d steps of %.4g s, %.2f s", out["periods"], out["n_steps"],
+    LOG.debug("time domain: %.3g periods, %d steps of %.4g s, %.2f s", out["periods"], out["n_steps"],
               kernel.h, seconds)
     settings = {"integrator": "rk4", "dt": grid.dt, "h": kernel.h, "substeps": m, "tol": float(tol),
                 "ramp_periods": float(ramp), "check_every": check_every, "max_periods": int(max_periods),
@@ -751,38 +709,3 @@ def fastest_settings(coeffs, grid, f_ext, X_ref, *, viscous=None, force=None, rt
                            f"(or becomes periodic): {tried}")
     best["tried"] = tried
     return best
-
-
-def benchmark(coeffs, grid, f_ext, viscous, *, scenario: str = "", nfd_method=None, nfd_tol: float = 1e-6,
-              rtol: float = 0.02, repeats: int = 5) -> dict:
-    """Time the NFD solve and the fastest agreeing time-domain run of one problem, in one process.
-
-    The NFD solution at ``tol=1e-12`` is the reference; the NFD is timed at ``nfd_tol`` (median of
-    ``repeats`` after a warm-up) and its own difference from the reference reported; the time domain
-    at the settings of :func:`fastest_settings` (median of ``min(repeats, 3)`` runs), so that the
-    comparison is fair: the time domain runs with its cheapest settings that still agree within
-    ``rtol``. Returns the fields of ``python -m swathlib bench --json`` (contract) and the settings.
-    """
-    from . import nfd
-    from .linear import receptance
-
-    H = receptance(coeffs)
-    kw = {} if nfd_method is None else {"method": nfd_method}
-    X_ref = nfd.solve(grid.omega, H, f_ext, viscous, tol=1e-12, max_iter=2000, **kw).X
-    times = []
-    for _ in range(int(repeats) + 1):
-        start = time.perf_counter()
-        X_nfd = nfd.solve(grid.omega, H, f_ext, viscous, tol=nfd_tol, **kw).X
-        times.append(time.perf_counter() - start)
-    best = fastest_settings(coeffs, grid, f_ext, X_ref, viscous=viscous, rtol=rtol)
-    td_times = [best["seconds"]]
-    for _ in range(min(int(repeats), 3) - 1):
-        td_times.append(simulate(coeffs, grid, f_ext, viscous=viscous, progress=False,
-                                 **best["settings"]).seconds)
-    nfd_s, td_s = float(np.median(times[1:])), float(np.median(td_times))
-    return {"scenario": scenario, "nfd_seconds": nfd_s, "time_domain_seconds": td_s,
-            "speedup": td_s / nfd_s, "max_amplitude_rel_diff": best["agreement"]["max_amplitude_rel_diff"],
-            "nfd_tol": nfd_tol, "nfd_max_amplitude_rel_diff": agreement(X_nfd, X_ref)["max_amplitude_rel_diff"],
-            "time_domain_settings": {**best["settings"], "periods": best["periods"],
-                                     "h": best["result"].settings["h"]},
-            "time_domain_tried": best["tried"]}

@@ -268,9 +268,12 @@ def test_controller_option_deflects_the_fins_it_drives_and_damps_heave():
     x, v = motion()
     v[0] = 1.0 * np.sin(GRID.omega[15] * GRID.t)
     f = model(GRID.t, x, v)
+    assert not hasattr(model, "fin_angle")          # a call leaves no state on the model
     run = ctrl.periodic(v[0], GRID.t)
-    np.testing.assert_array_equal(model.fin_angle, run.angle)
-    np.testing.assert_array_equal(model.fin_order, run.order)
+    order, angle = model.fin_series(GRID.t, x, v)
+    np.testing.assert_array_equal(angle, run.angle)
+    np.testing.assert_array_equal(order, run.order)
+    assert plain.fin_series(GRID.t, x, v) == (None, None)
     np.testing.assert_allclose(f, plain(GRID.t, x, v, delta=np.broadcast_to(run.angle, (4, GRID.n_time))),
                                rtol=1e-12)
     # a damper: the fins take power out of the heave motion

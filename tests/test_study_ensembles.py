@@ -25,7 +25,7 @@ def test_batched_equals_single_solves(ens):
             ref = ens.amplitude.sel(scenario=name, simulation="nfd", realization=r).values[:X.shape[0]]
             np.testing.assert_allclose(np.abs(X), ref, atol=1e-6 * ref.max())
             k = scenarios.heave_resonance(X, p.wave)
-            el = scenarios._eqlin(p, "describing_function").X
+            el = scenarios.solve_eqlin(p, "describing_function").X
             d = abs(abs(el[k, 0]) - abs(X[k, 0])) / abs(X[k, 0])
             assert float(ens.discrepancy.sel(scenario=name, realization=r)) == pytest.approx(d, rel=1e-4, abs=1e-6)
 

@@ -37,11 +37,16 @@ def test_stepper_equals_viscous_forces(speed, fins, delta):
         np.testing.assert_allclose(got, want, rtol=1e-10, atol=1e-10 * np.abs(want).max())
 
 
-def test_fins_removed_is_detected_only_at_zero_speed():
+def test_the_model_keeps_its_zero_speed_fins_setting():
     waves, _, _ = seaway(0.0)
     off = forces.ViscousForces(elements(), waves, 0.0, GRID.t, zero_speed_fins="off")
     on = forces.ViscousForces(elements(), waves, 0.0, GRID.t)
-    assert timedomain._fins_removed(off) and not timedomain._fins_removed(on)
+    moving = forces.ViscousForces(elements(), waves, 1.0, GRID.t, zero_speed_fins="off")
+    assert off.zero_speed_fins == "off" and on.zero_speed_fins == "drag"
+    assert off.fins_removed and not on.fins_removed and not moving.fins_removed
+    fins = elements().is_fin     # and the fins removed do get zero force
+    still = off.breakdown(0.0, np.zeros(2), np.array([1.0, 0.0])).total
+    assert np.all(still[fins] == 0) and np.all(on.breakdown(0.0, np.zeros(2), np.array([1.0, 0.0])).total[fins] != 0)
 
 
 def test_prescribed_delta_is_refused():

@@ -10,7 +10,7 @@ zero-order hold (a different model: half a sample of delay) is off by more than 
 import numpy as np
 import pytest
 
-from swathlib import bench, linear, nfd, timedomain
+from swathlib import bench, linear, nfd, spectral, timedomain
 from swathlib.controller import FinController
 from swathlib.spectral import FrequencyGrid
 from test_timedomain_synthetic import GRID, coefficients, seaway, viscous_model
@@ -62,7 +62,8 @@ def test_controller_run_agrees_with_nfd():
     ctrl = FinController()
     c, f_ext, model, wave = viscous_model(10.0, controller=ctrl)
     X = nfd.solve(GRID.omega, linear.receptance(c), f_ext, model, tol=1e-10).X
-    fin_nfd = model.fin_angle.copy()
+    x, v = spectral.to_time(X.T, GRID.n_time), spectral.to_time(1j * GRID.omega * X.T, GRID.n_time)
+    _, fin_nfd = model.fin_series(GRID.t, x, v)
     td = timedomain.simulate(c, GRID, f_ext, viscous=model, tol=1e-4)
     assert td.settings["substeps"] == 3 and td.settings["h"] == pytest.approx(GRID.dt / 3)
     assert timedomain.agreement(td.X, X, wave)["max_amplitude_rel_diff"] < 1e-3
