@@ -651,6 +651,21 @@ class ViscousForces:
             jv = jv + np.einsum("re,...ec->...rc", w, np.stack([d_z0dot, d_thdot], -1))
         return jx, jv
 
+    def angles_of_attack(self, t, x, v) -> np.ndarray:
+        """The flow's angle of attack at every element, (..., n_elements, nt), rad (eqs 21, 27 as used).
+
+        ``alpha = atan2(V_normal, -V_axial)`` (:func:`angle_of_attack`) on the relative velocities of
+        :func:`relative_velocity` (eqs 18-19 reconstructed, 24-25) with the waves' orbital velocities at
+        each element; before the fin deflection delta, and for every element (also fins removed at 0 kn).
+        Where on the lift and drag laws the craft works, e.g. for a figure.
+        """
+        t, x, v, scalar = self._inputs(t, x, v)
+        el = self.elements
+        ux, uz = _orbital_velocities(self.waves, el.x, el.z, t)
+        va, vn = relative_velocity(el.x[:, None], self.speed, v[..., 0:1, :], x[..., 1:2, :], v[..., 1:2, :], ux, uz)
+        alpha = angle_of_attack(va, vn)
+        return alpha[..., 0] if scalar else alpha
+
     def breakdown(self, t, x, v, *, delta=None) -> ElementForces:
         """Vertical lift and drag on every element, (..., n_elements, nt), N, up +.
 

@@ -76,7 +76,7 @@ import scipy.optimize
 from .linear import complex_response as _mv   # X = H F per bin (eq. 33), written once in linear
 from .spectral import FrequencyGrid, to_freq, to_time
 
-__all__ = ["solve", "NFDResult", "ConvergenceError", "loop_gain", "tangent_linearization",
+__all__ = ["solve", "NFDResult", "ConvergenceError", "loop_gain", "tangent_linearization", "plain_iterates",
            "residual_norm", "METHODS", "DEFAULT_METHOD"]
 
 LOG = logging.getLogger(__name__)
@@ -396,6 +396,26 @@ def tangent_linearization(omega, force, X):
     x, v = to_time(XT, n_time), to_time(1j * omega * XT, n_time)
     f = np.asarray(force(t, x, v), dtype=float)
     return _jacobian_to_G(omega, *_mean_jacobian(force, t, x, v, f))
+
+
+def plain_iterates(omega, H, f_ext, force, n_max: int = 12, limit: float = 1e30) -> np.ndarray:
+    """The iterates of eq. 33 as printed, ``X^0 = H F_EXT``, ``X^(N+1) = H (F_EXT + F_NL(X^N))``, (m, n, d).
+
+    No convergence test and no error: up to ``n_max`` iterates, stopping after the first one that
+    is not finite or whose 2-norm over the bins exceeds ``limit`` -- how the plain iteration fails when the loop gain
+    (:func:`loop_gain`) exceeds 1. One realisation (no batch axes). For a converging solve use
+    :func:`solve` with ``method='fixed_point'``.
+    """
+    sys = _System(omega, H, f_ext, force)
+    X, out = sys.linear_response(), []
+    with np.errstate(all="ignore"):
+        for _ in range(int(n_max)):
+            out.append(X)
+            norm = np.linalg.norm(X, axis=-2)            # per DOF, over the bins
+            if not np.all(np.isfinite(norm)) or norm.max() > limit:
+                break
+            X = sys.evaluate(X).Y
+    return np.array(out)
 
 
 def loop_gain(H, G):

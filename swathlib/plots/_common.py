@@ -1,5 +1,5 @@
 """What every figure module of :mod:`swathlib.plots` shares: the degrees of freedom as the figures label
-them, saving a figure, the boxes and arrows of the redrawn flowcharts (Figs 2, 3), and H F_EXT.
+them, saving a figure, the boxes and arrows of the redrawn flowcharts (Figs 2, 3).
 
 Serves every chapter; no figure of its own. The names here are public within the package (the modules
 import them from here only) but not re-exported by :mod:`swathlib.plots`, except :func:`save_figure`.
@@ -11,8 +11,7 @@ from dataclasses import dataclass
 import matplotlib.pyplot as plt
 import numpy as np
 
-__all__ = ["Dof", "DOFS", "ENTRY_LABELS", "DOF_AMPLITUDE", "H_PANELS", "save_figure", "box", "arrow",
-           "linear_motion"]
+__all__ = ["Dof", "DOFS", "ENTRY_LABELS", "DOF_AMPLITUDE", "H_PANELS", "save_figure", "box", "arrow"]
 
 
 @dataclass(frozen=True)
@@ -50,20 +49,13 @@ H_PANELS = tuple(((i, j), f"H{ENTRY_LABELS[i, j]}", f"{DOFS[i].unit}/{_per(DOFS[
 def save_figure(fig, path, dpi: int = 110):
     """Save ``fig`` as PNG at ``path`` atomically and close it; return the PNG bytes."""
     import io as _io
-    import os
-    import tempfile
-    from pathlib import Path
+
+    from ..io import atomic_write
 
     buf = _io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None})
     plt.close(fig)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    with os.fdopen(fd, "wb") as fh:
-        fh.write(buf.getvalue())
-    os.chmod(tmp, 0o644)
-    os.replace(tmp, path)
+    atomic_write(path, buf.getvalue())
     return buf.getvalue()
 
 
@@ -81,8 +73,3 @@ def arrow(ax, start, end, text=None, **kw):
     ax.annotate("", xy=end, xytext=start, arrowprops=dict(arrowstyle="-|>", color="0.25", lw=1.1, **kw))
     if text:
         ax.text((start[0] + end[0]) / 2, (start[1] + end[1]) / 2 + 0.12, text, ha="center", va="bottom", fontsize=8)
-
-
-def linear_motion(problem):
-    """The report's first motion vector H F_EXT (eq. 33 with F_NL = 0), (n, 2)."""
-    return np.einsum("...nij,...nj->...ni", problem.H, problem.f_ext)

@@ -6,10 +6,21 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ._common import linear_motion
 
 __all__ = ["fig1_velocity_vectors", "angle_of_attack_printed_vs_used", "lift_drag_laws", "force_along_hull",
-           "damping_comparison"]
+           "damping_comparison", "report_coefficients"]
+
+
+def report_coefficients(craft=None) -> dict:
+    """The report's viscous coefficients as the craft file holds them (text under eqs 17 and 27): a0 and
+    C_DBM of the hull sections, C_LFRα of the forward and aft fins and C_DFR, for the figures."""
+    from .. import craft as craft_mod
+
+    c = craft_mod.load() if craft is None else craft
+    slope, fwd = np.atleast_1d(c["fins.lift_slope"]), np.atleast_1d(c["fins.x"]) > 0
+    return {"a0": float(c["viscous.a0"]), "hull_drag": float(c["viscous.hull_drag_coefficient"]),
+            "fin_lift_fwd": float(slope[fwd][0]), "fin_lift_aft": float(slope[~fwd][0]),
+            "fin_drag": float(np.atleast_1d(c["fins.drag_coefficient"])[0])}
 
 
 def fig1_velocity_vectors():
@@ -74,6 +85,7 @@ def angle_of_attack_printed_vs_used(speed_knots: float = 10.0, v_normal_max: flo
     from .. import forces
     from ..constants import KNOT, RHO
 
+    k = report_coefficients()
     u0 = speed_knots * KNOT
     vn = np.linspace(-v_normal_max, v_normal_max, 801)
     va = np.full_like(vn, -u0)
@@ -90,19 +102,20 @@ def angle_of_attack_printed_vs_used(speed_knots: float = 10.0, v_normal_max: flo
     ax1.set(xlabel="normal velocity V2 = V4 (m/s)", ylabel="angle of attack α (deg)",
             title=f"α at U0 = {speed_knots:g} kn (V1 = V3 = −U0)")
     ax1.legend(fontsize=7)
-    hull_used, _ = forces.hull_section_forces(va, vn, 1.0)
+    hull_used, _ = forces.hull_section_forces(va, vn, 1.0, k["a0"], k["hull_drag"])
     a21 = printed["eq 21 as printed, tan⁻¹(V2/V1)"]
-    ax2.plot(vn, 0.5 * RHO * v2 * 0.07 * np.sin(a21) * np.abs(np.cos(a21)), "C3-", label="eq 21 as printed: anti-damping")
+    ax2.plot(vn, 0.5 * RHO * v2 * k["a0"] * np.sin(a21) * np.abs(np.cos(a21)), "C3-",
+             label="eq 21 as printed: anti-damping")
     ax2.plot(vn, hull_used, "k-", label="used: damping")
     ax2.set(xlabel="normal velocity V2 (m/s)", ylabel="lift per unit area L_BM / A_PBM (N/m²)",
-            title="hull section, eq. 16 (a0 = 0.07)")
+            title=f"hull section, eq. 16 (a0 = {k['a0']:g})")
     ax2.legend(fontsize=7)
-    fin_used, _ = forces.fin_forces(va, vn, 1.0, 4.38)
+    fin_used, _ = forces.fin_forces(va, vn, 1.0, k["fin_lift_fwd"], k["fin_drag"])
     for (label, a), style in zip(list(printed.items())[1:], ("C1-", "C3:")):
-        ax3.plot(vn, 0.5 * RHO * v2 * 4.38 * np.sin(a), style, label=label)
+        ax3.plot(vn, 0.5 * RHO * v2 * k["fin_lift_fwd"] * np.sin(a), style, label=label)
     ax3.plot(vn, fin_used, "k-", label="used: damping")
     ax3.set(xlabel="normal velocity V4 (m/s)", ylabel="lift per unit area L_FR / A_FR (N/m²)",
-            title="forward fin, eq. 22 (C_Lα = 4.38)")
+            title=f"forward fin, eq. 22 (C_Lα = {k['fin_lift_fwd']:g})")
     ax3.legend(fontsize=7)
     for ax in (ax1, ax2, ax3):
         ax.axhline(0, color="0.7", lw=0.6)
@@ -110,47 +123,37 @@ def angle_of_attack_printed_vs_used(speed_knots: float = 10.0, v_normal_max: flo
     return fig
 
 
-def _element_angles(problem, result):
-    """Angle of attack (rad) at every element over the period of an NFD solution, (n_elements, nt).
-
-    Relative velocities of eqs 18-19 (reconstructed) and 24-25 with the wave orbital velocities of
-    :func:`swathlib.seaway.orbital_velocity` at each element; the fin deflection is not included.
-    """
-    from .. import forces, seaway
-    from ..constants import KNOT
-
-    model = problem.force
-    el, w, t = model.elements, model.waves, model.t
-    kn = model.speed / KNOT
-    ux, uz = np.zeros((len(el), t.size)), np.zeros((len(el), t.size))
-    if w is not None:
-        for e in range(len(el)):
-            ux[e], uz[e] = seaway.orbital_velocity(t, w.amplitude, w.omega_e, w.phase, float(el.x[e]), float(el.z[e]), kn)
-    x, v = np.asarray(result.x), np.asarray(result.v)
-    va, vn = forces.relative_velocity(el.x[:, None], model.speed, v[0], x[1], v[1], ux, uz)
-    return forces.angle_of_attack(va, vn)
-
-
 def lift_drag_laws(cases=None):
     """Lift and cross-flow drag against the angle of attack (eqs 16-17, 22-23), per unit ``1/2 rho V^2 A``.
 
     Left: a hull section (a0 = 0.07, C_DBM = 0.5); right: the fins (C_LFRα = 4.38 forward, 3.4 aft,
-    C_DFR = 1.2); the report's coefficients. ``cases`` (label -> (problem, nfd_result)) adds a lower row:
+    C_DFR = 1.2); the report's coefficients, read from the craft file (:func:`report_coefficients`) and
+    put through the laws of :mod:`swathlib.forces` at unit relative speed. ``cases`` (label -> (problem, nfd_result)) adds a lower row:
     the distribution of the angle of attack met over the period at the hull sections and at the fins
-    (:func:`_element_angles`), i.e. where on these curves the craft works.
+    (:meth:`swathlib.forces.ViscousForces.angles_of_attack`, before the fin deflection), i.e. where on
+    these curves the craft works.
     """
+    from .. import forces
+    from ..constants import RHO
+
+    k = report_coefficients()
     alpha = np.linspace(-180, 180, 721)
     a = np.radians(alpha)
+    va, vn = -np.cos(a), np.sin(a)                 # unit relative speed at angle of attack alpha
     rows = 1 if not cases else 2
     fig, axes = plt.subplots(rows, 2, figsize=(10, 3.6 * rows), layout="constrained", squeeze=False, sharex="col")
     ax1, ax2 = axes[0]
-    ax1.plot(alpha, 0.07 * np.sin(a) * np.abs(np.cos(a)), "C0", label="lift, eq. 16: a0 sin α |cos α|")
-    ax1.plot(alpha, 0.5 * np.sin(a) * np.abs(np.sin(a)), "C1", label="drag, eq. 17: C_D sin α |sin α|")
+    q = 0.5 * RHO                                  # per unit 1/2 rho V^2 A
+    lift, drag = forces.hull_section_forces(va, vn, 1.0, k["a0"], k["hull_drag"])
+    ax1.plot(alpha, lift / q, "C0", label="lift, eq. 16: a0 sin α |cos α|")
+    ax1.plot(alpha, drag / q, "C1", label="drag, eq. 17: C_D sin α |sin α|")
     ax1.set(ylabel="force / (½ρV²A)", title="hull section M")
-    ax2.plot(alpha, 4.38 * np.sin(a), "C0", label="lift, eq. 22: C_Lα sin α, forward fins")
-    ax2.plot(alpha, 3.4 * np.sin(a), "C0--", label="lift, eq. 22: aft fins")
-    ax2.plot(alpha, 4.38 * a, "C0:", lw=0.8, label="C_Lα α (small angle)")
-    ax2.plot(alpha, 1.2 * np.sin(a) * np.abs(np.sin(a)), "C1", label="drag, eq. 23: C_D sin α |sin α|")
+    fwd_lift, fin_drag = forces.fin_forces(va, vn, 1.0, k["fin_lift_fwd"], k["fin_drag"])
+    aft_lift, _ = forces.fin_forces(va, vn, 1.0, k["fin_lift_aft"], k["fin_drag"])
+    ax2.plot(alpha, fwd_lift / q, "C0", label="lift, eq. 22: C_Lα sin α, forward fins")
+    ax2.plot(alpha, aft_lift / q, "C0--", label="lift, eq. 22: aft fins")
+    ax2.plot(alpha, k["fin_lift_fwd"] * a, "C0:", lw=0.8, label="C_Lα α (small angle)")
+    ax2.plot(alpha, fin_drag / q, "C1", label="drag, eq. 23: C_D sin α |sin α|")
     ax2.set(ylabel="force / (½ρV²A)", title="fin R", ylim=(-5, 5))
     for ax in (ax1, ax2):
         ax.axhline(0, color="0.7", lw=0.6)
@@ -159,7 +162,7 @@ def lift_drag_laws(cases=None):
     if cases:
         bins = np.linspace(-180, 180, 73)
         for n, (label, (problem, result)) in enumerate(cases.items()):
-            ang = np.degrees(_element_angles(problem, result))
+            ang = np.degrees(problem.force.angles_of_attack(problem.force.t, result.x, result.v))
             fin = problem.force.elements.is_fin
             for ax, sel in ((axes[1, 0], ~fin), (axes[1, 1], fin)):
                 ax.hist(ang[sel].ravel(), bins=bins, density=True, histtype="step", color=f"C{n + 2}", lw=1.4,
@@ -238,13 +241,13 @@ def damping_comparison(problem, result=None, omega_max: float = 2.0):
     :func:`swathlib.nfd.tangent_linearization`, at the NFD ``result`` or at H F_EXT). The legend gives their
     ratio to the radiation damping at the peak of |H33| and |H55|, roughly the loop gain of eq. 33 there.
     """
-    from .. import forces, nfd
+    from .. import forces, linear, nfd
     from ..constants import KNOT
 
     c, el = problem.coefficients, problem.force.elements
     speed = problem.force.speed
     om = c.omega
-    X = linear_motion(problem) if result is None else result.X
+    X = linear.complex_response(problem.H, problem.f_ext) if result is None else result.X
     G = nfd.tangent_linearization(om, problem.force, X)
     b_tan = -G[1].imag / om[1]                               # G = Jx + i omega Jv: Jv = Im G / omega
     b_lift = forces.small_angle_damping(el, speed)

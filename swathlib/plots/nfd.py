@@ -6,7 +6,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ._common import DOFS, arrow, box, linear_motion
+from ._common import DOFS, arrow, box
 
 __all__ = ["fig3_nfd_flowchart", "loop_gain_by_frequency", "convergence_histories", "nfd_spectrum"]
 
@@ -90,23 +90,6 @@ def loop_gain_by_frequency(cases, omega_max: float = 3.0):
     return fig
 
 
-def _plain_iteration_growth(problem, n_max: int = 12):
-    """||X^N|| per DOF of eq. 33 iterated as printed from H F_EXT, until it overflows: (m, 2)."""
-    from ..spectral import to_freq, to_time
-
-    om, H, f_ext, force = problem.grid.omega, problem.H, problem.f_ext, problem.force
-    n_time, X, norms = 2 * (om.size - 1), linear_motion(problem), []
-    t = np.arange(n_time) * (2 * np.pi / om[1] / n_time)
-    with np.errstate(all="ignore"):
-        for _ in range(n_max):
-            norms.append(np.linalg.norm(X, axis=0))
-            if not np.all(np.isfinite(norms[-1])) or norms[-1].max() > 1e30:
-                break
-            x, v = to_time(X.T, n_time), to_time((1j * om[:, None] * X).T, n_time)
-            X = np.einsum("nij,nj->ni", H, f_ext + to_freq(force(t, x, v)).T)    # eq. 33
-    return np.array(norms)
-
-
 def convergence_histories(cases, methods=None, tol: float = 1e-8, *, split_fixed_point: bool = True):
     """Residual history of every NFD method on each problem, and how the plain iteration fails.
 
@@ -118,7 +101,7 @@ def convergence_histories(cases, methods=None, tol: float = 1e-8, *, split_fixed
     iterations and calls of the force. Bottom row: ``||X^N||`` of eq. 33 iterated as printed, relative to
     the first iterate, per DOF, until it overflows.
     """
-    from .. import nfd
+    from .. import linear, nfd
 
     methods = nfd.METHODS if methods is None else methods
     fig, axes = plt.subplots(2, len(cases), figsize=(5.6 * len(cases), 7), layout="constrained", squeeze=False,
@@ -127,7 +110,7 @@ def convergence_histories(cases, methods=None, tol: float = 1e-8, *, split_fixed
         ax = axes[0, col]
         runs = [(m, m, None) for m in methods]
         if split_fixed_point:
-            G = nfd.tangent_linearization(p.grid.omega, p.force, linear_motion(p))
+            G = nfd.tangent_linearization(p.grid.omega, p.force, linear.complex_response(p.H, p.f_ext))
             runs.append(("fixed_point with the split G", "fixed_point", G))
         for n, (name, m, G) in enumerate(runs):
             try:
@@ -143,7 +126,7 @@ def convergence_histories(cases, methods=None, tol: float = 1e-8, *, split_fixed
         ax.set(xlabel="iteration (Newton iterations for newton_krylov)", ylabel="residual of eq. 28",
                title=f"{label}: convergence of each method")
         ax.legend(fontsize=7)
-        g = _plain_iteration_growth(p)
+        g = np.linalg.norm(nfd.plain_iterates(p.grid.omega, p.H, p.f_ext, p.force), axis=-2)   # eq. 33 as printed
         ax = axes[1, col]
         for j, dof in enumerate(d.name for d in DOFS):
             ax.semilogy(np.arange(len(g)), g[:, j] / g[0, j], "-o", ms=3, label=dof)
