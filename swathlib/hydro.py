@@ -26,6 +26,10 @@ frequency of its FFT grid; the report took them from Lee's strip-theory programm
   for this hull its B55 turns negative at 10 kn (an anti-damped pitch, an artefact of neglecting the
   steady-flow interaction), so it is not the default. ``excitation_force`` at 10 kn is Capytaine's
   forward-speed diffraction plus Froude-Krylov, the model the geometry was fitted with.
+- ``inertia_matrix`` and ``hydrostatic_stiffness`` are copies of the craft file's mass properties and
+  restoring coefficients at build time, kept for Capytaine's layout; the solves take both from the craft
+  file (:func:`swathlib.craft.inertia_matrix`, :func:`swathlib.craft.hydrostatic_stiffness`), the one
+  source, and only A, B and the excitation from here.
 - Excitation convention: ``excitation_force`` is the complex amplitude F per metre of wave amplitude
   such that the load is Re(F exp(+i omega_e t)) for the wave elevation Re(exp(+i omega_e t)) =
   cos(omega_e t) at the origin; equivalently |F| sin(omega_e t + arg F) for the wave sin(omega_e t), so
