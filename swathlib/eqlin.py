@@ -320,7 +320,7 @@ def solve(system, grid: spectral.FrequencyGrid, f_ext, elements: forces.Elements
         X, c, hist = solve_terms(grid.omega, H, f_ext, terms, method=method, tol=tol, max_iter=max_iter,
                                  relaxation=relaxation)
     else:
-        scaled = None if waves is None else forces.Waves(waves.amplitude * scale, waves.omega, waves.omega_e,
+        scaled = None if waves is None else forces.Waves(waves.amplitude * scale, waves.wave_omega, waves.omega_e,
                                                           waves.phase, waves.g)
         terms = element_terms(elements, scaled, speed, grid, method=method, zero_speed_fins=zero_speed_fins, rho=rho)
         _, c, hist = solve_terms(grid.omega, H, scale * f_ext, terms, method=method, tol=tol, max_iter=max_iter,

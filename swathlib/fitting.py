@@ -37,7 +37,7 @@ import xarray as xr
 from . import hull, seaway   # hull sets Capytaine's cache folder
 from .constants import G, KNOT, RHO
 from .craft import FIT_PATH, load_fit   # re-exported: fitting.FIT_PATH, fitting.load_fit
-from .io import atomic_write
+from .io import CAPYTAINE_DOFS, atomic_write
 from .report import DATA_DIR, SPEEDS_KNOTS, appendix_a
 
 __all__ = ["report_excitation", "fast_excitation", "capytaine_excitation", "misfit_table",
@@ -132,7 +132,7 @@ def capytaine_excitation(g: hull.Geometry, omega_e, speed_knots: float, *, panel
     out = np.empty((len(res), 2), complex)
     for i, r in enumerate(res):
         fk = froude_krylov_force(r.problem)
-        out[i] = [r.forces[d] + fk[d] for d in ("Heave", "Pitch")]
+        out[i] = [r.forces[d] + fk[d] for d in CAPYTAINE_DOFS]
     return np.conj(out)
 
 

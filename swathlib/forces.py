@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import logging
 import math
+import warnings
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -218,8 +219,9 @@ class Waves:
     ----------
     amplitude : (n_waves,) array
         Wave amplitude a_i, m.
-    omega : (n_waves,) array
-        Wave frequency omega_i, rad/s (sets the wave number and the orbital-velocity magnitude).
+    wave_omega : (n_waves,) array
+        Wave frequency omega_i in the earth frame, rad/s (sets the wave number and the orbital-velocity
+        magnitude); ``omega`` is a deprecated alias (swathlib's ``omega`` is the encounter frequency).
     omega_e : (n_waves,) array
         Encounter frequency, rad/s (sets the time dependence in the moving frame).
     phase : (..., n_waves) array
@@ -229,7 +231,7 @@ class Waves:
     """
 
     amplitude: np.ndarray
-    omega: np.ndarray
+    wave_omega: np.ndarray
     omega_e: np.ndarray
     phase: np.ndarray
     g: float = G
@@ -240,7 +242,7 @@ class Waves:
         n = a.shape
         if a.ndim != 1:
             raise ValueError("amplitude must be 1-D, one value per wave component")
-        for name in ("omega", "omega_e"):
+        for name in ("wave_omega", "omega_e"):
             arr = _finite(name, np.atleast_1d(getattr(self, name)), fix)
             if arr.shape != n:
                 raise ValueError(f"{name} has shape {arr.shape}, expected {n} like amplitude")
@@ -248,21 +250,31 @@ class Waves:
         phase = _finite("phase", np.atleast_1d(self.phase), fix)
         if phase.shape[-1:] != n:
             raise ValueError(f"phase has shape {phase.shape}: its last axis must have {n[0]} entries")
-        if np.any(a < 0) or np.any(self.omega <= 0) or np.any(self.omega_e < 0):
-            raise ValueError("amplitude must be >= 0, omega > 0 and omega_e >= 0")
+        if np.any(a < 0) or np.any(self.wave_omega <= 0) or np.any(self.omega_e < 0):
+            raise ValueError("amplitude must be >= 0, wave_omega > 0 and omega_e >= 0")
         object.__setattr__(self, "amplitude", _readonly(a))
         object.__setattr__(self, "phase", _readonly(phase))
 
     @property
     def k(self) -> np.ndarray:
         """Deep-water wave number k_i = omega_i^2 / g, 1/m."""
-        return self.omega ** 2 / self.g
+        return self.wave_omega ** 2 / self.g
+
+    @property
+    def omega(self) -> np.ndarray:
+        """Deprecated alias of :attr:`wave_omega` (kept for this release; ``omega`` in swathlib is the
+        encounter frequency of the FFT bins)."""
+        warnings.warn("forces.Waves.omega is the wave frequency: use Waves.wave_omega", DeprecationWarning,
+                      stacklevel=2)
+        return self.wave_omega
 
     @classmethod
     def head_seas(cls, amplitude, omega_e, speed: float, phase, g: float = G) -> "Waves":
         """Waves given at encounter frequencies in head seas, ``omega_e = omega + omega^2 U0 / g``.
 
         The wave frequency is the positive root of that relation, ``omega = omega_e`` at U0 = 0.
+        ``speed`` is U0 in m/s, as everywhere in this module; the conversion to the seaway's knots
+        here is the one place where the force laws meet :mod:`swathlib.seaway`'s ``speed_knots``.
         """
         omega_e = np.atleast_1d(np.asarray(omega_e, dtype=float))
         return cls(amplitude, seaway.wave_frequency(omega_e, speed / KNOT), omega_e, phase, g)
@@ -276,7 +288,7 @@ def _orbital_velocities(waves: Waves | None, x, z, t):
         zero = np.zeros((x.size, t.size))
         return zero, zero.copy()
     return seaway.orbital_velocity(t, waves.amplitude, waves.omega_e, waves.phase, x, np.atleast_1d(z),
-                                   omega=waves.omega)
+                                   wave_omega=waves.wave_omega)
 
 
 # --------------------------------------------------------------------------------------------------
@@ -296,7 +308,7 @@ def orbital_velocity_spectrum(waves: Waves, elements: Elements, grid):
     if phase.ndim != 1:
         raise ValueError("one sea realisation is needed: waves.phase must be 1-D")
     k = grid.bin_index(waves.omega_e)
-    amp = (waves.amplitude * waves.omega)[:, None] * np.exp(waves.k[:, None] * elements.z[None, :])
+    amp = (waves.amplitude * waves.wave_omega)[:, None] * np.exp(waves.k[:, None] * elements.z[None, :])
     amp = amp * np.exp(1j * (waves.k[:, None] * elements.x[None, :] + phase[:, None]))
     uz = np.zeros((grid.n_bins, len(elements)), complex)
     np.add.at(uz, k, amp)

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .constants import G, RHO
+from .io import CAPYTAINE_DOFS
 
 #: Capytaine's cache folder, set here once for every module that runs Capytaine (hull, fitting, hydro
 #: all import this module first); an outer CAPYTAINE_CACHE_DIR (the Makefile's) wins.
@@ -400,7 +401,7 @@ def body(g: Geometry, panel_size: float = 1.0, *, symmetric: bool = True, lid: b
     import capytaine as cpt
 
     m = mesh(g, panel_size, symmetric=symmetric, topo=topo)
-    dofs = cpt.rigid_body_dofs(only=["Heave", "Pitch"], rotation_center=(0.0, 0.0, 0.0))
+    dofs = cpt.rigid_body_dofs(only=list(CAPYTAINE_DOFS), rotation_center=(0.0, 0.0, 0.0))
     hs = hydrostatics(g, rho=rho)
     return cpt.FloatingBody(mesh=m, dofs=dofs, lid_mesh=lid_mesh(g, panel_size, symmetric=symmetric) if lid else None,
                             center_of_mass=(0.0, 0.0, 0.0), mass=rho * hs["volume"], name="swath6a")

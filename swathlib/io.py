@@ -1,10 +1,51 @@
-"""Result datasets on disk: names, units, provenance, complex values, atomic netCDF writes.
+"""Result datasets on disk: names, units, provenance, complex values, atomic writes.
 
 One table (:data:`VARIABLES`) gives the CF-style ``long_name`` and ``units`` of every variable a
 reader or a file sees; :func:`annotate` applies it. Complex variables are split into a trailing
 ``complex`` dimension with labels ``re``/``im`` (as Capytaine does), so that plain
-``xarray.open_dataset`` reads every file; :func:`read` puts them back together. :func:`write`
-writes to a temporary file beside the target and renames it, so no half-written file is ever left.
+``xarray.open_dataset`` reads every file; :func:`read` puts them back together. :func:`atomic_write`
+writes to a temporary file beside the target and renames it, so no half-written file is ever left;
+:func:`write` (netCDF), the craft file, the fit and the figures all go through it.
+:func:`frequency_dataset` is the one layout of a frequency-domain result (NFD, time domain,
+equivalent linearization, linear response).
+
+One name per quantity
+---------------------
+In code, arguments and datasets (SI units; the names of ``shared/contract.md`` kept):
+
+==========================================  ==============  ========  =========================================
+quantity                                    name            unit      where
+==========================================  ==============  ========  =========================================
+encounter frequency of the FFT bins         ``omega``       rad/s     dataset coordinate, ``nfd.solve``,
+(the frequencies the craft moves at)                                  ``FrequencyGrid.omega``, ``Coefficients``,
+                                                                      the hydrodynamic database (Capytaine's)
+encounter frequency of a wave component     ``omega_e``     rad/s     Appendix A tables, :mod:`seaway`,
+(a subset of the bins)                                                ``forces.Waves.omega_e``
+wave frequency in the earth frame           ``wave_omega``  rad/s     ``forces.Waves.wave_omega``, the database's
+                                                                      ``wave_omega``, ``seaway.orbital_velocity``;
+                                                                      the spectrum ``seaway.pierson_moskowitz(omega,
+                                                                      h13)`` keeps the contract's ``omega``
+forward speed, as given and as coordinate   ``speed_knots`` kn        scenarios, studies, hydro, seaway, datasets
+forward speed U0 in the force laws          ``speed``       m/s       :mod:`forces` (``ViscousForces.speed``,
+                                                                      ``relative_velocity``), ``eqlin.solve``;
+                                                                      ``forces.Waves.head_seas`` is the one
+                                                                      place that converts it to knots
+significant wave height H1/3                ``h13``         m
+sine-wave amplitude a_i                     ``amplitude``   m         ``wave_amplitude(omega)`` in datasets
+random phase gamma_i                        ``phase``       rad       ``wave_phase(omega)`` in datasets
+degrees of freedom                          ``dof``                   results :data:`DOFS` ``heave``, ``pitch``;
+                                                                      the database :data:`CAPYTAINE_DOFS`
+                                                                      ``Heave``, ``Pitch`` (Capytaine's)
+complex amplitudes of motion / loads        ``X`` / ``f_ext`` m, rad  / N, N m; receptance ``H``, X = H F
+heave Z0 (up +), pitch theta (bow-down +)   ``x[0]``, ``x[1]`` m, rad  ``motion(dof, time)`` in datasets
+time                                        ``t``, ``time`` s         one period of the grid
+fin order, fin angle                        ``fin_order``,  rad       trailing edge up positive
+                                            ``fin_angle``
+==========================================  ==============  ========  =========================================
+
+The database's ``Heave``/``Pitch`` and the results' ``heave``/``pitch`` are the same degrees of
+freedom in the same order: :data:`CAPYTAINE_DOFS` and :data:`DOFS` here are the one translation
+point (``linear.Coefficients.from_hydro`` selects the first, results are labelled with the second).
 """
 from __future__ import annotations
 
@@ -21,13 +62,19 @@ import xarray as xr
 from . import __version__
 from .spectral import relative_phase
 
-__all__ = ["VARIABLES", "annotate", "provenance", "write", "read", "git_commit", "atomic_write",
+__all__ = ["VARIABLES", "DOFS", "CAPYTAINE_DOFS", "annotate", "provenance", "write", "read", "git_commit", "atomic_write",
            "frequency_dataset"]
+
+#: The degrees of freedom of every result dataset, in the order of the last axis of X.
+DOFS = ("heave", "pitch")
+#: The same degrees of freedom in the hydrodynamic database (Capytaine's labels).
+CAPYTAINE_DOFS = ("Heave", "Pitch")
 
 #: long_name and units of every variable and coordinate that swathlib writes.
 VARIABLES: dict[str, tuple[str, str]] = {
     "omega": ("encounter frequency", "rad/s"),
-    "omega_e": ("encounter frequency", "rad/s"),
+    "omega_e": ("encounter frequency of the wave component", "rad/s"),
+    "wave_omega": ("wave frequency (earth frame)", "rad/s"),
     "time": ("time over one period", "s"),
     "dof": ("degree of freedom", ""),
     "simulation": ("simulation program", ""),

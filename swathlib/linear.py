@@ -21,7 +21,7 @@ import numpy as np
 import xarray as xr
 
 from . import spectral
-from .io import annotate, frequency_dataset
+from .io import CAPYTAINE_DOFS, DOFS, annotate, frequency_dataset
 
 __all__ = ["Coefficients", "k_terms", "transfer_matrix", "report_transfer_functions",
            "to_numpy_convention", "receptance", "complex_response", "sine_wave_forcing", "response"]
@@ -65,7 +65,7 @@ class Coefficients:
         object.__setattr__(self, "omega", om)
 
     @classmethod
-    def from_hydro(cls, ds: xr.Dataset, speed_knots: float, dofs=("Heave", "Pitch")) -> "Coefficients":
+    def from_hydro(cls, ds: xr.Dataset, speed_knots: float, dofs=CAPYTAINE_DOFS) -> "Coefficients":
         """Coefficients from a hydrodynamic database in Capytaine's names (:func:`swathlib.hydro.load`)."""
         sel = dict(influenced_dof=list(dofs), radiating_dof=list(dofs))
         at = ds.sel(speed_knots=speed_knots)
@@ -179,7 +179,7 @@ def sine_wave_forcing(grid: spectral.FrequencyGrid, omega_e, amplitude, load_amp
     return f, wave
 
 
-def response(H, f_ext, grid: spectral.FrequencyGrid, wave=None, dof_names=("heave", "pitch"),
+def response(H, f_ext, grid: spectral.FrequencyGrid, wave=None, dof_names=DOFS,
              dof_units=("m", "rad")) -> xr.Dataset:
     """Linear steady-state response X = H F to loads on the FFT bins (eqs 5-6), as a Dataset.
 

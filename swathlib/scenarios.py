@@ -38,7 +38,7 @@ __all__ = ["Scenario", "SCENARIOS", "Problem", "build", "solve_nfd", "solve_eqli
            "eqlin_experiment", "seed_spread", "sensitivity"]
 
 RESULTS_DIR = report.DATA_DIR / "results"
-DOFS = ("heave", "pitch")
+DOFS = io.DOFS
 
 
 @dataclass(frozen=True)

@@ -204,7 +204,7 @@ def elevation(t, amplitude, omega_e, phase, x: float = 0.0, speed_knots: float =
 
 
 def orbital_velocity(t, amplitude, omega_e, phase, x=0.0, z=0.0, speed_knots: float = 0.0,
-                     heading_deg: float = 180.0, *, omega=None):
+                     heading_deg: float = 180.0, *, wave_omega=None):
     """Wave orbital velocity (u_x, u_z) at points (x, z) of the moving frame, m/s (deep water, linear waves).
 
     For a head-sea component ``zeta = a sin(omega_e t + k x + gamma)`` (report-notes):
@@ -219,7 +219,7 @@ def orbital_velocity(t, amplitude, omega_e, phase, x=0.0, z=0.0, speed_knots: fl
     x, z : float or (p,) arrays
         Points, m (z <= 0, below the mean free surface).
     speed_knots, heading_deg : the craft's speed and the seaway heading (180 = head seas).
-    omega : (m,) optional wave frequencies, rad/s (default: from omega_e, speed and heading).
+    wave_omega : (m,) optional wave frequencies, rad/s (default: from omega_e, speed and heading).
 
     Returns
     -------
@@ -229,7 +229,7 @@ def orbital_velocity(t, amplitude, omega_e, phase, x=0.0, z=0.0, speed_knots: fl
     if np.any(zs > 0):
         raise ValueError(f"z must be <= 0 (below the mean free surface), got {z!r}")
     we = np.atleast_1d(np.asarray(omega_e, dtype=float))
-    w = wave_frequency(we, speed_knots, heading_deg) if omega is None else np.atleast_1d(np.asarray(omega, float))
+    w = wave_frequency(we, speed_knots, heading_deg) if wave_omega is None else np.atleast_1d(np.asarray(wave_omega, float))
     k = (w**2 / G)[:, None]
     cb = -math.cos(math.radians(heading_deg))      # +1 in head seas: the crests move towards -x
     # complex amplitude of each (wave, point): u_z is the real part of the sum, u_x is -cb times its imaginary part

@@ -418,7 +418,7 @@ def ensembles(n: int = ENSEMBLE_SIZE, names=("scenario1", "scenario2", "scenario
             "seed1_discrepancy": ("scenario", [_seed1_discrepancy(s) for s in names]),
         },
         coords={"scenario": names, "simulation": sims, "realization": np.arange(n), "bin": np.arange(n_bins),
-                "dof": ["heave", "pitch"]},
+                "dof": list(io.DOFS)},
     )
     ds["amplitude"] = ds.amplitude.astype("float32")      # keeps the file small (~2.5 MB); 7 digits
     ds = io.annotate(ds)

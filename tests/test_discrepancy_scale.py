@@ -34,7 +34,7 @@ def test_frozen_coefficients_are_the_scaled_sea_divided_by_the_scale(problems, n
     stops at a change of 1e-10 per step."""
     p = problems[name]
     w = p.waves
-    scaled = forces.Waves(w.amplitude * scale, w.omega, w.omega_e, w.phase, w.g)
+    scaled = forces.Waves(w.amplitude * scale, w.wave_omega, w.omega_e, w.phase, w.g)
     model = forces.ViscousForces(p.elements, scaled, p.force.speed, p.grid.t)
     ref = eqlin.solve_model(p.coefficients, p.grid, scale * p.f_ext, model).X / scale
     got = _el(p, linearization_scale=scale)

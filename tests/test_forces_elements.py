@@ -71,11 +71,11 @@ def test_two_fins_on_one_deflection_row_are_refused():
 @pytest.mark.parametrize("change, match", [
     (dict(amplitude=[np.nan]), "amplitude contains NaN"),
     (dict(amplitude=[-0.1]), "amplitude must be >= 0"),
-    (dict(omega=[0.5, 0.6]), "omega has shape"),
+    (dict(wave_omega=[0.5, 0.6]), "wave_omega has shape"),
     (dict(phase=[[0.0, 1.0]]), "phase has shape"),
 ])
 def test_bad_waves_are_refused(change, match):
-    fields = dict(amplitude=[0.5], omega=[0.5], omega_e=[0.6], phase=[0.0])
+    fields = dict(amplitude=[0.5], wave_omega=[0.5], omega_e=[0.6], phase=[0.0])
     fields.update(change)
     with pytest.raises(ValueError, match=match):
         forces.Waves(**fields)

@@ -196,15 +196,15 @@ def test_orbital_velocities_match_the_deep_water_formula():
     x, z, t = np.array([12.0, -7.0]), np.array([-4.5, -2.0]), GRID.t[:50]
     ux, uz = forces._orbital_velocities(w, x, z, t)
     phi = w.omega_e[0] * t[None] + w.k[0] * x[:, None] + w.phase[0]
-    mag = w.amplitude[0] * w.omega[0] * np.exp(w.k[0] * z[:, None])
+    mag = w.amplitude[0] * w.wave_omega[0] * np.exp(w.k[0] * z[:, None])
     np.testing.assert_allclose(ux, -mag * np.sin(phi), rtol=1e-12, atol=1e-14)
     np.testing.assert_allclose(uz, mag * np.cos(phi), rtol=1e-12, atol=1e-14)
-    np.testing.assert_allclose(w.omega + w.omega ** 2 * U10 / w.g, w.omega_e, rtol=1e-12)
+    np.testing.assert_allclose(w.wave_omega + w.wave_omega ** 2 * U10 / w.g, w.omega_e, rtol=1e-12)
 
 
 def test_craft_at_rest_in_a_wave_feels_the_orbital_flow():
     el, w = swath_elements(), seaway(n_waves=3)
-    w0 = forces.Waves(w.amplitude, w.omega, w.omega, w.phase)  # 0 kn: encounter = wave frequency
+    w0 = forces.Waves(w.amplitude, w.wave_omega, w.wave_omega, w.phase)  # 0 kn: encounter = wave frequency
     model = forces.ViscousForces(el, w0, 0.0, GRID.t)
     ux, uz = forces._orbital_velocities(w0, el.x, el.z, GRID.t)
     q = 0.5 * RHO * el.area[:, None]
@@ -223,7 +223,7 @@ def test_batched_waves_and_motion_broadcast():
     f = model(GRID.t, x, v)
     assert f.shape == (3, 2, GRID.n_time)
     for i in range(3):
-        one = forces.ViscousForces(el, forces.Waves(w.amplitude, w.omega, w.omega_e, w.phase[i]),
+        one = forces.ViscousForces(el, forces.Waves(w.amplitude, w.wave_omega, w.omega_e, w.phase[i]),
                                    U10, GRID.t)
         np.testing.assert_allclose(f[i], one(GRID.t, x[i], v[i]), rtol=1e-12)
     assert model(GRID.t, x[0], v[0]).shape == (3, 2, GRID.n_time)
