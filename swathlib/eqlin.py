@@ -330,7 +330,7 @@ def solve(system, grid: spectral.FrequencyGrid, f_ext, elements: forces.Elements
         printed = dataclasses.replace(terms, w=w)
         G, F_w = printed.force_matrices(grid.omega, c)
         X = np.linalg.solve(np.eye(H.shape[-1]) - H @ G,
-                            np.einsum("kij,kj->ki", H, f_ext + F_w)[..., None])[..., 0]
+                            complex_response(H, f_ext + F_w)[..., None])[..., 0]
     seconds = time.perf_counter() - start
     XT = X.T
     x = spectral.to_time(XT, grid.n_time)

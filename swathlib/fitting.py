@@ -313,7 +313,7 @@ def _log_to(path: Path):
         cost = float(np.sum(r**2))
         if cost < best["cost"]:
             best.update(cost=cost, geometry=g.as_dict())
-            path.write_text(json.dumps(best, indent=1))
+            atomic_write(path, json.dumps(best, indent=1))
         LOG.info("cost %.5f  %s", cost, {k: round(v, 3) for k, v in g.as_dict().items()})
     return log
 

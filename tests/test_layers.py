@@ -44,9 +44,7 @@ def _private(name: str) -> bool:
 def _unit(path: Path) -> tuple[str, tuple[str, ...]]:
     """(the module as a node of the graph, its package path inside swathlib)."""
     rel = path.relative_to(PKG).with_suffix("").parts
-    if len(rel) == 1:
-        return rel[0], ()
-    return rel[0], rel[:-1] if rel[-1] == "__init__" else rel[:-1]
+    return rel[0], rel[:-1]          # swathlib/x.py -> ("x", ()); swathlib/plots/y.py -> ("plots", ("plots",))
 
 
 def _target(parts: list[str]) -> tuple[str | None, str | None]:
@@ -73,9 +71,7 @@ def read_imports(path: Path):
     """Yield (imported node, private name or None, line) for every swathlib import and private use."""
     node, pkg = _unit(path)
     tree = ast.parse(path.read_text(), filename=str(path))
-    here = ["swathlib", *pkg] if path.name != "__init__.py" or pkg else ["swathlib"]
-    if path.name == "__init__.py" and pkg:
-        here = ["swathlib", *pkg]
+    here = ["swathlib", *pkg]          # the package that a relative import starts from
     aliases: dict[str, str] = {}           # local name -> node of another module
     for n in ast.walk(tree):
         if isinstance(n, ast.Import):
@@ -214,6 +210,22 @@ def test_the_checker_sees_function_level_imports(tmp_path):
     finally:
         PKG = old
     assert ("nfd", None, 2) in found and ("nfd", "_secret", 3) in found
+
+
+def test_the_checker_sees_private_names_and_unknown_modules(tmp_path):
+    global PKG
+    old = PKG
+    try:
+        PKG = tmp_path
+        (tmp_path / "nfd.py").write_text("from .timedomain import _private_helper\n")
+        (tmp_path / "timedomain.py").write_text("")
+        (tmp_path / "newmodule.py").write_text("from . import nfd\n")
+        edges, private, unknown = graph()
+    finally:
+        PKG = old
+    assert ("nfd", "timedomain") in edges and against_layers(edges)     # between the solvers
+    assert private and private[0][1] == "timedomain._private_helper"
+    assert unknown == ["newmodule"]
 
 
 if __name__ == "__main__":
