@@ -296,7 +296,10 @@ def _orbital_velocities(waves: Waves | None, x, z, t):
 # --------------------------------------------------------------------------------------------------
 
 def orbital_velocity_spectrum(waves: Waves, elements: Elements, grid):
-    """Wave orbital velocities at every element on the FFT bins (a :class:`swathlib.spectral.FrequencyGrid`), (u_x, u_z) each (n_bins, n_el) complex.
+    """Wave orbital velocities at every element on the FFT bins, (u_x, u_z) each (n_bins, n_el) complex.
+
+    ``grid`` is a :class:`swathlib.spectral.FrequencyGrid`; the waves' encounter frequencies must be
+    bins of it. The time domain and equivalent linearization both take the waves from here.
 
     A head-sea component ``zeta = a sin(omega_e t + k x + gamma)`` has (report-notes, as in
     :mod:`swathlib.forces`) ``zeta_Z' = a omega e^{kz} cos(omega_e t + k x + gamma)`` and

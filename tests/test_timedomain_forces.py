@@ -1,7 +1,7 @@
 """The time domain's per-instant viscous forces equal swathlib.forces.ViscousForces (to round-off).
 
 The stepper evaluates the same element laws (eqs 16-27) on orbital velocities that it takes from
-a table built on the FFT bins (:func:`swathlib.eqlin.orbital_velocity_spectrum`); at the grid's
+a table built on the FFT bins (:func:`swathlib.forces.orbital_velocity_spectrum`); at the grid's
 samples both must give the same heave force and pitch moment to 1e-10 relative, at 10 kn with a
 fin deflection and at 0 kn with the fins' drag kept or removed.
 """
