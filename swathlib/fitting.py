@@ -37,7 +37,7 @@ import xarray as xr
 from . import hull, seaway   # hull sets Capytaine's cache folder
 from .constants import G, KNOT, RHO
 from .craft import FIT_PATH, load_fit   # re-exported: fitting.FIT_PATH, fitting.load_fit
-from .io import CAPYTAINE_DOFS, atomic_write
+from .io import CAPYTAINE_DOFS, atomic_write, provenance
 from .report import DATA_DIR, SPEEDS_KNOTS, appendix_a
 
 __all__ = ["report_excitation", "fast_excitation", "capytaine_excitation", "misfit_table",
@@ -361,7 +361,8 @@ def run_fit(out: Path | str = FIT_PATH, *, max_evaluations: int = 50, polish_eva
                      for s, v in fine.items()},
         "suspect_phases": {f"{k[0]:g} kn {k[1]} {k[2]}": v for k, v in SUSPECT_PHASES.items()},
         "seconds": {"fast": t_fast, "capytaine": t_cpt, "total": time.time() - t0},
-        "created_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        **provenance(max_evaluations=max_evaluations, polish_evaluations=polish_evaluations,
+                     fixed_parameters=FIXED, starts=FAST_STARTS),
     }
     _write_json_atomic(Path(out), result)
     return result

@@ -11,6 +11,8 @@ from dataclasses import dataclass
 import matplotlib.pyplot as plt
 import numpy as np
 
+from .. import io
+
 __all__ = ["Dof", "DOFS", "ENTRY_LABELS", "DOF_AMPLITUDE", "H_PANELS", "save_figure", "box", "arrow"]
 
 
@@ -28,7 +30,7 @@ class Dof:
 
 
 #: Heave Z0 and pitch theta, in the order of the last axis of every motion and force array.
-DOFS = (Dof("heave", "3", "m", "N", "m", 1.0), Dof("pitch", "5", "rad", "N m", "deg", 180.0 / np.pi))
+DOFS = (Dof(io.DOFS[0], "3", "m", "N", "m", 1.0), Dof(io.DOFS[1], "5", "rad", "N m", "deg", 180.0 / np.pi))
 
 #: (i, j) -> "33", "35", "53", "55": the report's subscripts of a 2 x 2 matrix entry.
 ENTRY_LABELS = {(i, j): DOFS[i].subscript + DOFS[j].subscript for i in range(2) for j in range(2)}
@@ -48,14 +50,12 @@ H_PANELS = tuple(((i, j), f"H{ENTRY_LABELS[i, j]}", f"{DOFS[i].unit}/{_per(DOFS[
 
 def save_figure(fig, path, dpi: int = 110):
     """Save ``fig`` as PNG at ``path`` atomically and close it; return the PNG bytes."""
-    import io as _io
+    from io import BytesIO
 
-    from ..io import atomic_write
-
-    buf = _io.BytesIO()
+    buf = BytesIO()
     fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None})
     plt.close(fig)
-    atomic_write(path, buf.getvalue())
+    io.atomic_write(path, buf.getvalue())
     return buf.getvalue()
 
 

@@ -7,6 +7,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import report, timedomain
+from ..io import CAPYTAINE_DOFS
 from ._common import ENTRY_LABELS, H_PANELS
 
 __all__ = ["plot_radiation_fit", "plot_radiation_kernel", "transfer_functions", "hull_mesh",
@@ -156,7 +157,7 @@ def hydro_coefficients(ds, omega_max: float = 3.0):
     fig, axes = plt.subplots(2, 4, figsize=(12, 5.2), sharex=True, layout="constrained")
     om = ds.omega.values
     keep = (om > 0) & (om <= omega_max)
-    pairs = [("Heave", "Heave", "33"), ("Heave", "Pitch", "35"), ("Pitch", "Heave", "53"), ("Pitch", "Pitch", "55")]
+    pairs = [(CAPYTAINE_DOFS[i], CAPYTAINE_DOFS[j], ENTRY_LABELS[i, j]) for i in range(2) for j in range(2)]
     for j, (i_dof, r_dof, lab) in enumerate(pairs):
         for row, (name, sym) in enumerate((("added_mass", "A"), ("radiation_damping", "B"))):
             ax = axes[row, j]
