@@ -180,7 +180,7 @@ def _coefficients(ds: xr.Dataset, speed_knots: float, grid: spectral.FrequencyGr
 
 
 def build(scenario: Scenario | str, *, craft=None, hydro_ds: xr.Dataset | None = None, phase=None,
-          speed_knots: float | None = None) -> Problem:
+          speed_knots: float | None = None, amplitude=None, loads=None) -> Problem:
     """The NFD problem of a scenario: grid, H, F_EXT, force model (eqs 28-32), from Appendix A.
 
     Parameters
@@ -196,6 +196,13 @@ def build(scenario: Scenario | str, *, craft=None, hydro_ds: xr.Dataset | None =
         database's own model at that speed (:func:`swathlib.hydro.at_speed`) and the sine-wave
         amplitudes of the spectrum at that speed, on the encounter frequencies and with the loads of
         the scenario's table.
+    amplitude : (m,) array, optional
+        Sine-wave amplitudes a_i (m) instead of the printed or the spectrum's (``wave_components``
+        still applies).
+    loads : (m, 2) complex array, optional
+        Exciting force and moment per metre of wave amplitude at the components' encounter
+        frequencies instead of the table's: |F| sin(omega_e t + arg F) for the wave sin(omega_e t)
+        (the convention of Appendix A and of ``hydro``'s ``excitation_force``).
     """
     scn = SCENARIOS[scenario] if isinstance(scenario, str) else scenario
     craft = craft or craft_mod.load()
@@ -206,16 +213,21 @@ def build(scenario: Scenario | str, *, craft=None, hydro_ds: xr.Dataset | None =
     table = report.appendix_a(scn.speed_knots)
     we = table.omega_e.values
     grid = spectral.FrequencyGrid.for_frequencies(we, n_time=scn.n_time)
-    if s == float(scn.speed_knots) and math.isclose(scn.h13, report.H13_SEA_STATE_6):
+    if amplitude is not None:
+        amplitude = np.asarray(amplitude, dtype=float)
+    elif s == float(scn.speed_knots) and math.isclose(scn.h13, report.H13_SEA_STATE_6):
         amplitude = table.amplitude_corrected.values
     else:
         amplitude = seaway.sine_wave_amplitudes(scn.h13, we, s)
     phase = seaway.random_phases(we.size, scn.seed) if phase is None else np.asarray(phase, dtype=float)
     if scn.wave_components:
         amplitude = np.where(np.isin(np.arange(1, we.size + 1), scn.wave_components), amplitude, 0.0)
-    loads = np.stack([table.force_amplitude.values, table.moment_amplitude.values], -1)
-    phases = np.stack([table.force_phase.values, table.moment_phase.values], -1)
-    f_ext, wave = linear.sine_wave_forcing(grid, we, amplitude, loads, phases, phase)
+    if loads is None:
+        load_amplitude = np.stack([table.force_amplitude.values, table.moment_amplitude.values], -1)
+        load_phase = np.stack([table.force_phase.values, table.moment_phase.values], -1)
+    else:
+        load_amplitude, load_phase = np.abs(loads), np.angle(loads)
+    f_ext, wave = linear.sine_wave_forcing(grid, we, amplitude, load_amplitude, load_phase, phase)
     coeffs = _coefficients(hydro_ds if speed_knots is None else hydro.at_speed(hydro_ds, s), s, grid, craft)
     elements = _elements(craft, scn.drag_scale)
     waves = forces.Waves.head_seas(amplitude, we, s * KNOT, phase)
