@@ -49,8 +49,7 @@ import pandas as pd
 import xarray as xr
 
 from . import craft as craft_mod
-from . import forces, hydro, io, linear, nfd, report, scenarios, seaway, spectral
-from .constants import KNOT
+from . import hydro, io, linear, nfd, report, scenarios, seaway
 from .controller import FinController
 
 __all__ = ["build_point", "solve_point", "convergence_map", "predicted_fixed_point", "sweep",
