@@ -296,25 +296,24 @@ def _orbital_velocities(waves: Waves | None, x, z, t):
 # --------------------------------------------------------------------------------------------------
 
 def orbital_velocity_spectrum(waves: Waves, elements: Elements, grid):
-    """Wave orbital velocities at every element on the FFT bins, (u_x, u_z) each (n_bins, n_el) complex.
+    """Wave orbital velocities at every element on the FFT bins, (u_x, u_z) each (..., n_bins, n_el) complex.
 
     ``grid`` is a :class:`swathlib.spectral.FrequencyGrid`; the waves' encounter frequencies must be
     bins of it. The time domain and equivalent linearization both take the waves from here.
-
     A head-sea component ``zeta = a sin(omega_e t + k x + gamma)`` has (report-notes, as in
     :mod:`swathlib.forces`) ``zeta_Z' = a omega e^{kz} cos(omega_e t + k x + gamma)`` and
     ``zeta_X' = -a omega e^{kz} sin(...)``: in numpy's convention the complex amplitudes at the bin
     of omega_e are ``U_Z = a omega e^{kz} e^{i (k x + gamma)}`` and ``U_X = i U_Z``. Components on
-    one bin add up.
+    one bin add up. Phases (..., n_waves) give (..., n_bins, n_el): a batch of seas.
     """
     phase = np.asarray(waves.phase, dtype=float)
-    if phase.ndim != 1:
-        raise ValueError("one sea realisation is needed: waves.phase must be 1-D")
+    batch = phase.shape[:-1]
     k = grid.bin_index(waves.omega_e)
     amp = (waves.amplitude * waves.wave_omega)[:, None] * np.exp(waves.k[:, None] * elements.z[None, :])
-    amp = amp * np.exp(1j * (waves.k[:, None] * elements.x[None, :] + phase[:, None]))
-    uz = np.zeros((grid.n_bins, len(elements)), complex)
-    np.add.at(uz, k, amp)
+    amp = amp * np.exp(1j * (waves.k[:, None] * elements.x[None, :] + phase.reshape(-1, phase.shape[-1])[:, :, None]))
+    uz = np.zeros((amp.shape[0], grid.n_bins, len(elements)), complex)
+    np.add.at(uz, (slice(None), k), amp)
+    uz = uz.reshape(*batch, grid.n_bins, len(elements))
     return 1j * uz, uz
 
 
