@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import io
 from .constants import G, RHO
 from .io import atomic_write
 
@@ -145,6 +146,9 @@ def _check_entry(where: str, key: str, raw) -> Entry:
     if raw["unit"] != unit:
         raise CraftError(f"{where}: entry '{key}' has unit {raw['unit']!r}; give it in {unit!r} (SI)")
     value = raw["value"]
+    if isinstance(value, bool) or isinstance(value, list) and any(isinstance(v, bool) for v in value):
+        raise CraftError(f"{where}: entry '{key}' has a boolean value ({str(value).lower()}); give a number "
+                         f"in {unit!r}")
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
@@ -195,10 +199,20 @@ def load(path: Path | str | None = None) -> Craft:
     path = Path(path) if path is not None else CRAFT_PATH
     where = _where(path)
     try:
+        io.check_manifest(path)
         with open(path, "rb") as fh:
             tree = tomllib.load(fh)
     except FileNotFoundError:
         raise CraftError(f"{where}: no such file; rebuild it with `python -m swathlib fit`") from None
+    except IsADirectoryError:
+        raise CraftError(f"{where} is a folder, not a craft file (TOML)") from None
+    except io.DataFileError as e:
+        raise CraftError(str(e)) from None
+    except OSError as e:
+        raise CraftError(f"{where}: cannot be read ({e.strerror or e})") from None
+    except UnicodeDecodeError as e:
+        raise CraftError(f"{where}: not a UTF-8 text file (byte {e.start} is {e.object[e.start:e.start + 1]!r}; "
+                         f"binary, or UTF-16?): write it as UTF-8 TOML") from None
     except tomllib.TOMLDecodeError as e:
         raise CraftError(f"{where}: not valid TOML ({e})") from None
     tree.pop("meta", None)
@@ -376,7 +390,9 @@ def write(entries: dict, path: Path | str | None = None, *, header: str = "") ->
         lines.append(f"[{key}]")
         lines += [f"{f} = {_toml_value(e[f])}" for f in FIELDS if f in e]
         lines.append("")
-    return atomic_write(path, "\n".join(lines))
+    atomic_write(path, "\n".join(lines))
+    io.update_manifest(path, only_listed=True)     # a deliberate regeneration of the shipped craft
+    return path
 
 
 def load_fit(path: Path | str = FIT_PATH) -> dict:
@@ -384,6 +400,7 @@ def load_fit(path: Path | str = FIT_PATH) -> dict:
     path = Path(path)
     if not path.exists():
         raise FileNotFoundError(f"{path}: no stored fit; run `python -m swathlib fit` to make it")
+    io.check_manifest(path)
     return json.loads(path.read_text())
 
 

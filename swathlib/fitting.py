@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import hull, seaway   # hull sets Capytaine's cache folder
+from . import hull, io, seaway   # hull sets Capytaine's cache folder
 from .constants import G, KNOT, RHO
 from .craft import FIT_PATH, load_fit   # re-exported: fitting.FIT_PATH, fitting.load_fit
 from .io import CAPYTAINE_DOFS, atomic_write, provenance
@@ -370,6 +370,7 @@ def run_fit(out: Path | str = FIT_PATH, *, max_evaluations: int = 50, polish_eva
 
 def _write_json_atomic(path: Path, obj) -> None:
     atomic_write(path, json.dumps(obj, indent=1, default=float) + "\n")
+    io.update_manifest(path, only_listed=True)     # a deliberate regeneration of the shipped fit
 
 
 # ---------------------------------------------------------------------------------- for the book

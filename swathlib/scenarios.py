@@ -21,6 +21,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -35,6 +36,7 @@ from .controller import FinController
 
 __all__ = ["Scenario", "SCENARIOS", "Problem", "build", "solve_nfd", "solve_eqlin", "method_survey", "run", "RESULTS_DIR",
            "heave_resonance", "eqlin_discrepancy", "resonance_comparison", "load_results", "summary",
+           "verify_results", "variant_name", "scenario_for",
            "eqlin_experiment", "seed_spread", "sensitivity", "emergence", "EMERGENCE_STATIONS"]
 
 RESULTS_DIR = report.DATA_DIR / "results"
@@ -92,6 +94,7 @@ class Scenario:
     el_linearization_scale: float = 1.0
 
     def __post_init__(self):
+        _check_types(self)
         if float(self.speed_knots) not in report.SPEEDS_KNOTS:
             raise ValueError(f"speed_knots must be 0 or 10 (the speeds of Appendix A's tables and of the "
                              f"hydrodynamic database), got {self.speed_knots!r}")
@@ -103,8 +106,12 @@ class Scenario:
             v = float(getattr(self, name))
             if not (math.isfinite(v) and v >= 0):
                 raise ValueError(f"{name} must be a number >= 0, got {getattr(self, name)!r}")
-        if int(self.n_time) != self.n_time or self.n_time < 64 or self.n_time % 2:
-            raise ValueError(f"n_time must be an even integer >= 64, got {self.n_time!r}")
+        if int(self.n_time) != self.n_time or self.n_time < 64 or self.n_time % 2 or self.n_time > N_TIME_MAX:
+            raise ValueError(f"n_time must be an even integer from 64 to {N_TIME_MAX} (FFT samples per period; the "
+                             f"hydrodynamic database covers 512), got {self.n_time!r}")
+        if self.h13 > seaway.H13_MAX:
+            raise ValueError(f"h13 must be at most {seaway.H13_MAX:g} m (beyond the highest seas measured, where the "
+                             f"Pierson-Moskowitz spectrum and the craft model mean nothing), got {self.h13!r}")
         if self.nfd_method not in nfd.METHODS:
             raise ValueError(f"nfd_method must be one of {', '.join(nfd.METHODS)}, got {self.nfd_method!r}")
         comps = tuple(int(c) for c in self.wave_components)
@@ -129,6 +136,37 @@ class Scenario:
         if not self.controller:
             return None
         return FinController(gain=self.gain, tau=self.tau, sample_time=self.sample_time)
+
+
+#: Most FFT samples per period a scenario may ask for (memory: the grids, H and the force work arrays).
+N_TIME_MAX = 1 << 16
+#: Largest random-phase seed: it is stored as a 64-bit netCDF attribute.
+SEED_MAX = (1 << 63) - 1
+
+
+def _check_types(scn) -> None:
+    """Every field of the right kind (by its annotation), so that a mistake names the field: a boolean
+    is not a number, 1.5 is not a seed, ``maybe`` is not a controller setting."""
+    for f in dataclasses.fields(scn):
+        v, kind = getattr(scn, f.name), str(f.type)
+        is_bool = isinstance(v, (bool, np.bool_))
+        if kind == "float" and (is_bool or not isinstance(v, (int, float, np.integer, np.floating))):
+            raise ValueError(f"{f.name} must be a number, got {v!r}")
+        if kind == "int":
+            if is_bool or not isinstance(v, (int, np.integer)):
+                raise ValueError(f"{f.name} must be an integer, got {v!r}")
+            if f.name == "seed" and not 0 <= v <= SEED_MAX:
+                raise ValueError(f"seed must be an integer from 0 to 2**63 - 1, got {v!r}")
+        if kind == "bool" and not is_bool:
+            raise ValueError(f"{f.name} must be true or false, got {v!r}")
+        if kind == "str" and not isinstance(v, str):
+            raise ValueError(f"{f.name} must be a name, got {v!r}")
+    comps = scn.wave_components
+    comps = (comps,) if isinstance(comps, (int, np.integer)) and not isinstance(comps, bool) else comps
+    if isinstance(comps, (str, bytes)) or not hasattr(comps, "__iter__") or \
+            any(isinstance(c, (bool, np.bool_)) or not isinstance(c, (int, np.integer)) for c in comps):
+        raise ValueError(f"wave_components must be wave numbers (integers, e.g. 3 or 3,5), got {scn.wave_components!r}")
+    object.__setattr__(scn, "wave_components", tuple(int(c) for c in comps))
 
 
 SCENARIOS = {
@@ -254,13 +292,16 @@ def solve_nfd(problem: Problem, method: str | None = None, **kwargs) -> nfd.NFDR
     if method is not None:
         return nfd.solve(problem.grid.omega, problem.H, problem.f_ext, problem.force, method=method, **kwargs)
     first = problem.scenario.nfd_method
-    error = None
+    errors = []
     for m in (first, *(m for m in FALLBACK_METHODS if m != first)):
         try:
             return nfd.solve(problem.grid.omega, problem.H, problem.f_ext, problem.force, method=m, **kwargs)
         except nfd.ConvergenceError as exc:
-            error = exc
-    raise error
+            errors.append(exc)
+    last = errors[-1]
+    tried = ", ".join(f"{e.method} at iteration {e.iteration} (residual {e.residual:.2e})" for e in errors)
+    raise nfd.ConvergenceError(last.method, last.iteration, last.residual,
+                               f"{last.reason}; every method failed: {tried}", last.residuals)
 
 
 def method_survey(problem: Problem, methods=nfd.METHODS, tol: float = 1e-8) -> dict:
@@ -494,6 +535,12 @@ def overrides(pairs) -> dict:
         name = name.strip()
         field_name = _ALIASES.get(name, name)
         v = _parse_value(value)
+        if field_name == "wave_components" and isinstance(v, str):
+            try:
+                v = tuple(int(c) for c in v.split(",") if c.strip())
+            except ValueError:
+                raise ValueError(f"wave_components must be wave numbers separated by commas (e.g. 3,5), "
+                                 f"got {value!r}") from None
         if name == "gain_deg":
             if not isinstance(v, (int, float)) or isinstance(v, bool):
                 raise ValueError(f"gain_deg must be a number of deg/(m/s), got {value!r}")
@@ -502,27 +549,123 @@ def overrides(pairs) -> dict:
     return out
 
 
+def _canonical_value(v) -> str:
+    """A parameter value as written in a variant's name (parsed back to the same value by :func:`overrides`)."""
+    if isinstance(v, bool):
+        return str(v).lower()
+    if isinstance(v, float):
+        return str(int(v)) if v.is_integer() and abs(v) < 1e15 else repr(v)
+    if isinstance(v, tuple):
+        return ",".join(str(c) for c in v)
+    return str(v)
+
+
+def variant_name(name: str, pairs) -> str:
+    """The result name of scenario ``name`` run with ``--set`` pairs: ``scenario1+h13=2+seed=3``.
+
+    Names sorted, the last value of a repeated name kept (as :func:`overrides` does), values in their
+    shortest exact form; :func:`scenario_for` reads it back. A variant never takes a canonical name.
+    """
+    overrides(pairs)                     # NAME=VALUE, each value parsed (clear errors)
+    values = {}
+    for pair in pairs:
+        key, value = pair.split("=", 1)
+        v = overrides([pair])
+        values[key.strip()] = _canonical_value(next(iter(v.values())) if key.strip() != "gain_deg"
+                                                else _parse_value(value))
+    return name + "".join(f"+{k}={v}" for k, v in sorted(values.items()))
+
+
+def scenario_for(name: str) -> Scenario:
+    """The scenario a result name stands for: ``scenario1``, or a variant ``scenario1+h13=2`` (:func:`variant_name`)."""
+    base, *pairs = re.split(r"\+(?=[A-Za-z_]\w*=)", name)
+    if base not in SCENARIOS:
+        raise ValueError(f"unknown scenario {base!r} in {name!r}: choose scenario1, scenario2 or scenario3")
+    if not pairs:
+        return SCENARIOS[base]
+    return dataclasses.replace(SCENARIOS[base].replace(**overrides(pairs)), name=name)
+
+
+def _input_differences(ds: xr.Dataset, scn: Scenario) -> list[str]:
+    """How the inputs stored in a result differ from the scenario's (empty if they are the same)."""
+    try:
+        stored = json.loads(ds.attrs["inputs"])
+    except (KeyError, TypeError, ValueError):
+        return ["it has no readable 'inputs' attribute"]
+    out = []
+    if ds.attrs.get("scenario") != scn.name:
+        out.append(f"scenario is {ds.attrs.get('scenario')!r}, not {scn.name!r}")
+    for f in dataclasses.fields(Scenario):
+        if f.name == "name":
+            continue
+        want = getattr(scn, f.name)
+        have = stored.get(f.name, f.default)      # a file older than a parameter has its default
+        same = (tuple(have) == tuple(want) if isinstance(want, tuple) and isinstance(have, (list, tuple))
+                else have == want or isinstance(want, float) and isinstance(have, (int, float))
+                and not isinstance(have, bool) and math.isclose(have, want, rel_tol=1e-12, abs_tol=0))
+        if not same:
+            out.append(f"{f.name}={have!r} where {scn.name} has {want!r}")
+    return out
+
+
+#: Results already checked in this process: (path, sha256, rtol) -> True (the book loads a file once per chapter).
+_VERIFIED: dict = {}
+
+
+def verify_results(ds: xr.Dataset, name: str, path=None, *, rtol: float = 1e-6, phase_atol: float = 1e-6) -> None:
+    """Raise :class:`swathlib.io.DataFileError` unless ``ds`` is what the code computes for ``name`` now.
+
+    1. Its inputs are the scenario's (a file written with ``--set h13=5`` is not ``scenario1``; the
+       message lists what differs).
+    2. :func:`run` is repeated (NFD with the method survey, time domain, both equivalent
+       linearizations: a few seconds a scenario) and :func:`swathlib.io.differences` compares every variable,
+       coordinate and attribute, so quantities added to :func:`run` are checked too. NaN must be
+       where the fresh result has NaN (phase off the wave bins, the linear program under the controller).
+
+    Tolerances: ``rtol`` of each variable's largest value, ``phase_atol`` rad for phases. The fresh run
+    repeats the same deterministic arithmetic, so the two differ only by floating-point summation order
+    (BLAS threads, FFT plans), about 1e-12 relative, amplified at most by the iterative solvers'
+    convergence (NFD residual 1e-8 of the response): 1e-6 leaves that margin and still catches any
+    change a figure or a printed digit of the book could show.
+    """
+    where = path or name
+    scn = scenario_for(name)
+    base, *pairs = re.split(r"\+(?=[A-Za-z_]\w*=)", name)
+    again = f"`python -m swathlib run {base}{''.join(' --set ' + p for p in pairs)}`"
+    diffs = _input_differences(ds, scn)
+    if diffs:
+        raise io.DataFileError(f"{where} is not {name}: its inputs differ ({'; '.join(diffs)}); load it under its own "
+                               f"name or regenerate it with {again}")
+    try:
+        td_tol = float(json.loads(ds.attrs["inputs"]).get("td_tol", 1e-4))
+    except (TypeError, ValueError):
+        td_tol = 1e-4
+    fresh = run(scn, td_tol=td_tol)
+    diffs = io.differences(ds, fresh, rtol=rtol, phase_atol=phase_atol)
+    if diffs:
+        more = f" (and {len(diffs) - 1} more: {', '.join(d.split(' ')[0] for d in diffs[1:6])})" if len(diffs) > 1 else ""
+        raise io.DataFileError(f"{where} does not match a fresh computation of {name}: {diffs[0]}{more}; regenerate "
+                               f"it with {again}")
+
+
 def load_results(name: str, directory=None, *, check: bool = True, rtol: float = 1e-6) -> xr.Dataset:
     """A stored scenario result (``data/results/<name>.nc``), checked against the code.
 
-    With ``check`` the scenario is rebuilt from its stored parameters and solved again with NFD (a
-    few tens of milliseconds); if the stored NFD amplitudes differ by more than ``rtol`` the file
-    is stale and a clear error says how to regenerate it. The book loads its results this way.
+    ``name`` is a scenario (``scenario1``) or a variant written by ``run --set`` (``scenario1+h13=2``).
+    The file must be readable and, if shipped, match ``data/MANIFEST.sha256``; with ``check`` it must
+    also be what the code computes now (:func:`verify_results`: the inputs are the named scenario's and
+    every variable and attribute agrees with a fresh :func:`run`, a few seconds). The book loads its results
+    this way; a file checked once in a process is not checked again unless its bytes change.
     """
     path = Path(directory or RESULTS_DIR) / f"{name}.nc"
     if not path.exists():
         raise FileNotFoundError(f"{path} is missing: run `python -m swathlib run all` to write it")
     ds = io.read(path)
     if check:
-        stored = json.loads(ds.attrs["inputs"])
-        fields = {f.name for f in dataclasses.fields(Scenario)}
-        scn = Scenario(**{k: v for k, v in stored.items() if k in fields})
-        X = solve_nfd(build(scn)).X
-        ref = ds.amplitude.sel(simulation="nfd").transpose("omega", "dof").values
-        err = float(np.max(np.abs(np.abs(X) - ref)) / np.max(ref))
-        if err > rtol:
-            raise ValueError(f"{path} does not match the code (NFD amplitudes differ by {err:.2g} of the peak): "
-                             "regenerate it with `python -m swathlib run all`")
+        key = (str(path.resolve()), io.sha256(path), rtol)
+        if key not in _VERIFIED:
+            verify_results(ds, name, path, rtol=rtol)
+            _VERIFIED[key] = True
     return ds
 
 
