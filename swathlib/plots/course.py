@@ -67,11 +67,11 @@ def closed_loop_response(open_loop, closed_loop, *, omega_max: float = 1.6, t_ma
             title="heave on the wave bins (NFD)")
     if heave_max is not None:
         ax1.set_ylim(0, heave_max)
-    p.force(p.grid.t, r.x, r.v)                 # the controller's periodic state on this motion
+    order, angle = p.force.fin_series(p.grid.t, r.x, r.v)    # the controller's periodic state on this motion
     c = p.scenario.fin_controller
     sel = p.grid.t <= t_max
-    ax2.plot(p.grid.t[sel], p.force.fin_order[sel] / DEG, color="0.55", lw=1, label="fin order γŻ0")
-    ax2.plot(p.grid.t[sel], p.force.fin_angle[sel] / DEG, "C0", lw=1.5, label="fin angle δ")
+    ax2.plot(p.grid.t[sel], order[sel] / DEG, color="0.55", lw=1, label="fin order γŻ0")
+    ax2.plot(p.grid.t[sel], angle[sel] / DEG, "C0", lw=1.5, label="fin angle δ")
     for s in (-1, 1):
         ax2.axhline(s * c.delta_max / DEG, color="C3", lw=0.7, ls=":")
     lim = 3.0 * c.delta_max / DEG
