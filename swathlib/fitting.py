@@ -28,18 +28,17 @@ from __future__ import annotations
 import json
 import logging
 import math
-import os
 import time
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
-from . import hull, io, seaway
+from . import hull, io, seaway   # hull sets Capytaine's cache folder
 from .constants import G, KNOT, RHO
+from .craft import FIT_PATH, load_fit   # re-exported: fitting.FIT_PATH, fitting.load_fit
+from .io import CAPYTAINE_DOFS, atomic_write, provenance
 from .report import DATA_DIR, SPEEDS_KNOTS, appendix_a
-
-os.environ.setdefault("CAPYTAINE_CACHE_DIR", str(DATA_DIR.parent / ".cache" / "capytaine"))
 
 __all__ = ["report_excitation", "fast_excitation", "capytaine_excitation", "misfit_table",
            "misfit_summary", "TARGETS", "SUSPECT_PHASES", "load_fit", "fit", "FIT_PATH",
@@ -47,8 +46,6 @@ __all__ = ["report_excitation", "fast_excitation", "capytaine_excitation", "misf
            "computed_at_report", "CapytaineModel", "run_fit", "EvaluationBudget"]
 
 LOG = logging.getLogger(__name__)
-
-FIT_PATH = DATA_DIR / "craft_fit.json"
 
 #: Misfit targets of the reconstruction (issue 3): rms magnitude error in % of the peak tabulated
 #: value, per speed; phase error (rad) where the tabulated magnitude exceeds 20% of its peak.
@@ -135,7 +132,7 @@ def capytaine_excitation(g: hull.Geometry, omega_e, speed_knots: float, *, panel
     out = np.empty((len(res), 2), complex)
     for i, r in enumerate(res):
         fk = froude_krylov_force(r.problem)
-        out[i] = [r.forces[d] + fk[d] for d in ("Heave", "Pitch")]
+        out[i] = [r.forces[d] + fk[d] for d in CAPYTAINE_DOFS]
     return np.conj(out)
 
 
@@ -316,7 +313,7 @@ def _log_to(path: Path):
         cost = float(np.sum(r**2))
         if cost < best["cost"]:
             best.update(cost=cost, geometry=g.as_dict())
-            path.write_text(json.dumps(best, indent=1))
+            atomic_write(path, json.dumps(best, indent=1))
         LOG.info("cost %.5f  %s", cost, {k: round(v, 3) for k, v in g.as_dict().items()})
     return log
 
@@ -364,26 +361,16 @@ def run_fit(out: Path | str = FIT_PATH, *, max_evaluations: int = 50, polish_eva
                      for s, v in fine.items()},
         "suspect_phases": {f"{k[0]:g} kn {k[1]} {k[2]}": v for k, v in SUSPECT_PHASES.items()},
         "seconds": {"fast": t_fast, "capytaine": t_cpt, "total": time.time() - t0},
-        "created_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        **provenance(max_evaluations=max_evaluations, polish_evaluations=polish_evaluations,
+                     fixed_parameters=FIXED, starts=FAST_STARTS),
     }
     _write_json_atomic(Path(out), result)
     return result
 
 
 def _write_json_atomic(path: Path, obj) -> None:
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    tmp.write_text(json.dumps(obj, indent=1, default=float) + "\n")
-    os.replace(tmp, path)
+    atomic_write(path, json.dumps(obj, indent=1, default=float) + "\n")
     io.update_manifest(path, only_listed=True)     # a deliberate regeneration of the shipped fit
-
-
-def load_fit(path: Path | str = FIT_PATH) -> dict:
-    """The stored fit result (``data/craft_fit.json``)."""
-    path = Path(path)
-    if not path.exists():
-        raise FileNotFoundError(f"{path}: no stored fit; run `python -m swathlib fit` to make it")
-    io.check_manifest(path)
-    return json.loads(path.read_text())
 
 
 # ---------------------------------------------------------------------------------- for the book

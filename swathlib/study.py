@@ -49,15 +49,14 @@ import pandas as pd
 import xarray as xr
 
 from . import craft as craft_mod
-from . import eqlin, forces, hydro, io, linear, nfd, report, scenarios, seaway, spectral
-from .constants import KNOT
+from . import eqlin, forces, hydro, io, linear, nfd, report, scenarios, seaway
 from .controller import FinController
 
 __all__ = ["build_point", "solve_point", "convergence_map", "predicted_fixed_point", "sweep",
            "ensembles", "ensemble_realization", "realization_inputs", "solve_realizations", "seed_point",
            "sweep_timing", "loop_gain_at", "significant_amplitude", "load", "GAMMA", "MAP_AXES"]
 
-log = logging.getLogger(__name__)
+LOG = logging.getLogger(__name__)
 
 #: The report's controller gain gamma, rad per m/s (:class:`swathlib.controller.FinController`).
 GAMMA = FinController.gain
@@ -80,16 +79,6 @@ MAP_FILE, ENSEMBLE_FILE = "convergence_map.nc", "ensembles.nc"
 def _inputs():
     """The craft and the hydrodynamic database, loaded once per process."""
     return craft_mod.load(), hydro.load()
-
-
-@functools.lru_cache(maxsize=64)
-def _receptance(speed_knots: float, n_time: int):
-    """Coefficients and H at any speed on the grid of the table used there (cached)."""
-    _, ds = _inputs()
-    table = report.appendix_a(_table_speed(speed_knots))
-    grid = spectral.FrequencyGrid.for_frequencies(table.omega_e.values, n_time=n_time)
-    c = scenarios._coefficients(hydro.at_speed(ds, speed_knots), speed_knots, grid)
-    return grid, c, linear.receptance(c)
 
 
 def _table_speed(speed_knots: float) -> float:
@@ -119,30 +108,16 @@ def build_point(speed_knots=10.0, h13=report.H13_SEA_STATE_6, gain=0.0, drag_sca
     At 0 and 10 kn, open loop and the report's H1/3 this is the scenario's problem (same H, loads
     and phases; the amplitudes are the spectrum's, not the printed ones, unless h13 = 4.57 m).
     """
-    craft, _ = _inputs()
+    craft, ds = _inputs()
     s = float(speed_knots)
     if not (math.isfinite(s) and s >= 0):
         raise ValueError(f"speed_knots must be >= 0, got {speed_knots!r}")
-    table = report.appendix_a(_table_speed(s))
-    we = table.omega_e.values
-    grid, coeffs, H = _receptance(s, int(n_time))
-    if s == _table_speed(s) and math.isclose(h13, report.H13_SEA_STATE_6):
-        amplitude = table.amplitude_corrected.values
-    else:
-        amplitude = seaway.sine_wave_amplitudes(h13, we, s)
-    if phase is None:
-        phase = seaway.random_phases(we.size, int(seed))
-    loads = np.stack([table.force_amplitude.values, table.moment_amplitude.values], -1)
-    phases = np.stack([table.force_phase.values, table.moment_phase.values], -1)
-    f_ext, wave = linear.sine_wave_forcing(grid, we, amplitude, loads, phases, phase)
-    elements = scenarios._elements(craft, float(drag_scale))
-    controller = FinController(gain=gain * GAMMA) if (gain > 0 and s > 0) else None
-    waves = forces.Waves.head_seas(amplitude, we, s * KNOT, phase)
-    model = forces.ViscousForces(elements, waves, s * KNOT, grid.t, controller=controller)
-    scn = scenarios.Scenario("study", _table_speed(s), h13=h13, seed=int(seed), controller=controller is not None,
+    controller = gain > 0 and s > 0
+    scn = scenarios.Scenario("study", _table_speed(s), h13=h13, seed=int(seed), controller=controller,
                              gain=gain * GAMMA, n_time=int(n_time), drag_scale=float(drag_scale))
-    return scenarios.Problem(scn, grid, table, amplitude, np.asarray(phase), wave, f_ext, coeffs, H, elements,
-                             waves, model, {"speed_knots": s, "gain_gamma": float(gain)})
+    p = scenarios.build(scn, craft=craft, hydro_ds=ds, phase=phase, speed_knots=s)
+    p.extra = {"speed_knots": s, "gain_gamma": float(gain)}
+    return p
 
 
 def significant_amplitude(X) -> np.ndarray:
@@ -167,7 +142,7 @@ def loop_gain_at(problem: scenarios.Problem, X=None) -> float:
     """rho = max over bins of the spectral radius of H G, G the tangent linearization at X
     (default: the first iterate H F_EXT, where every method starts)."""
     if X is None:
-        X = np.einsum("...nij,...nj->...ni", problem.H, problem.f_ext)
+        X = linear.complex_response(problem.H, problem.f_ext)
     G = nfd.tangent_linearization(problem.grid.omega, problem.force, X)
     return nfd.loop_gain(problem.H, G)
 
@@ -373,13 +348,13 @@ def predicted_fixed_point(ds: xr.Dataset) -> xr.DataArray:
 
 def realization_inputs(base: scenarios.Problem, phases, amplitude=None):
     """F_EXT (..., n_bins, 2), the wave on the bins (..., n_bins) and the Waves of a problem's sea for a
-    batch of phases (..., m): same tables, frequencies and (unless given) amplitudes as ``base``."""
-    amplitude = base.amplitude if amplitude is None else np.asarray(amplitude, float)
-    we = base.table.omega_e.values
-    loads = np.stack([base.table.force_amplitude.values, base.table.moment_amplitude.values], -1)
-    lph = np.stack([base.table.force_phase.values, base.table.moment_phase.values], -1)
-    f_ext, wave = linear.sine_wave_forcing(base.grid, we, amplitude, loads, lph, phases)
-    return f_ext, wave, forces.Waves.head_seas(amplitude, we, base.force.speed, phases)
+    batch of phases (..., m): same tables, frequencies and (unless given) amplitudes as ``base``,
+    through the one builder :func:`swathlib.scenarios.build` (at ``base``'s own speed)."""
+    craft, ds = _inputs()
+    p = scenarios.build(base.scenario, craft=craft, hydro_ds=ds, phase=phases,
+                        amplitude=base.amplitude if amplitude is None else amplitude,
+                        speed_knots=base.extra.get("speed_knots"))
+    return p.f_ext, p.wave, p.waves
 
 
 def solve_realizations(base: scenarios.Problem, phases, *, batch: int = 25, elements=None, amplitude=None,
@@ -400,23 +375,18 @@ def solve_realizations(base: scenarios.Problem, phases, *, batch: int = 25, elem
 def _ensemble_one(name: str, n: int, batch: int, first_seed: int = 1000):
     """n realisations of a scenario: NFD batched (``batch`` per solve), eqlin per realisation."""
     scn = scenarios.SCENARIOS[name]
-    base = scenarios.build(scn)
+    craft, ds = _inputs()
+    base = scenarios.build(scn, craft=craft, hydro_ds=ds)
     rng = np.random.default_rng(first_seed)
     phases = seaway.random_phases(base.amplitude.size, rng, size=n)
-    we = base.table.omega_e.values
-    loads = np.stack([base.table.force_amplitude.values, base.table.moment_amplitude.values], -1)
-    lph = np.stack([base.table.force_phase.values, base.table.moment_phase.values], -1)
     t0 = time.perf_counter()
     X = solve_realizations(base, phases, batch=batch)
     nfd_seconds = time.perf_counter() - t0
     X_el = np.full_like(X, np.nan)
     if not scn.controller:
         for r in range(n):
-            p = dataclasses.replace(base, phase=phases[r])
-            p.f_ext, p.wave = linear.sine_wave_forcing(base.grid, we, base.amplitude, loads, lph, phases[r])
-            p.waves = forces.Waves.head_seas(base.amplitude, we, base.force.speed, phases[r])
-            p.force = forces.ViscousForces(base.elements, p.waves, base.force.speed, base.grid.t)
-            X_el[r] = scenarios._eqlin(p, "describing_function").X
+            p = scenarios.build(scn, craft=craft, hydro_ds=ds, phase=phases[r])
+            X_el[r] = scenarios.solve_eqlin(p, "describing_function").X
     k = np.array([scenarios.heave_resonance(X[r], base.wave) for r in range(n)])
     a_nfd = np.abs(X[np.arange(n), k, 0])
     a_el = np.abs(X_el[np.arange(n), k, 0])
@@ -470,7 +440,7 @@ def ensembles(n: int = ENSEMBLE_SIZE, names=("scenario1", "scenario2", "scenario
             "seed1_discrepancy": ("scenario", [_seed1_discrepancy(s) for s in names]),
         },
         coords={"scenario": names, "simulation": sims, "realization": np.arange(n), "bin": np.arange(n_bins),
-                "dof": ["heave", "pitch"]},
+                "dof": list(io.DOFS)},
     )
     ds["amplitude"] = ds.amplitude.astype("float32")      # keeps the file small (~2.5 MB); 7 digits
     ds = io.annotate(ds)
@@ -488,18 +458,11 @@ def _seed1_discrepancy(name: str) -> float:
 def ensemble_realization(ds: xr.Dataset, name: str, r: int, base: scenarios.Problem | None = None) -> scenarios.Problem:
     """The problem of realisation ``r`` of scenario ``name`` in an ensembles dataset (for checks);
     ``base``: the scenario's problem if already built (it is not changed)."""
-    base = dataclasses.replace(base) if base is not None else scenarios.build(name)
-    phases = seaway.random_phases(base.amplitude.size,
-                                  np.random.default_rng(int(ds.attrs["phase_generator_seed"])), size=r + 1)[r]
-    we = base.table.omega_e.values
-    loads = np.stack([base.table.force_amplitude.values, base.table.moment_amplitude.values], -1)
-    lph = np.stack([base.table.force_phase.values, base.table.moment_phase.values], -1)
-    base.phase = phases
-    base.f_ext, base.wave = linear.sine_wave_forcing(base.grid, we, base.amplitude, loads, lph, phases)
-    base.waves = forces.Waves.head_seas(base.amplitude, we, base.force.speed, phases)
-    base.force = forces.ViscousForces(base.elements, base.waves, base.force.speed, base.grid.t,
-                                      controller=base.scenario.fin_controller)
-    return base
+    craft, hydro_ds = _inputs()
+    scn = base.scenario if base is not None else scenarios.SCENARIOS[name]
+    n_waves = report.appendix_a(scn.speed_knots).sizes["omega_e"]
+    phases = seaway.random_phases(n_waves, np.random.default_rng(int(ds.attrs["phase_generator_seed"])), size=r + 1)[r]
+    return scenarios.build(scn, craft=craft, hydro_ds=hydro_ds, phase=phases)
 
 
 # ---------------------------------------------------------------------------------------------
