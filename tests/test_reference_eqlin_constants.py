@@ -267,7 +267,7 @@ def test_linearization_scale_freezes_the_coefficients_of_the_scaled_sea(scale):
     speed = 10 * 1852 / 3600
     el, waves, grid = _case(speed)
     H, f = _system(grid)
-    scaled = forces.Waves(waves.amplitude * scale, waves.omega, waves.omega_e, waves.phase, waves.g)
+    scaled = forces.Waves(waves.amplitude * scale, waves.wave_omega, waves.omega_e, waves.phase, waves.g)
     ref_scaled = eqlin.solve(H, grid, scale * f, el, scaled, speed)
     r = eqlin.solve(H, grid, f, el, waves, speed, linearization_scale=scale)
     np.testing.assert_allclose(r.coefficients, ref_scaled.coefficients, rtol=1e-12)

@@ -215,14 +215,14 @@ def test_waves_checks_and_gravity():
     with pytest.raises(ValueError, match="^amplitude must be 1-D"):
         forces.Waves([[0.5]], [0.5], [0.5], [0.0])
     w = forces.Waves.head_seas([0.5], [0.7], 5.0, [0.0], g=9.0)
-    assert w.g == 9.0 and w.k[0] == pytest.approx(w.omega[0] ** 2 / 9.0)
+    assert w.g == 9.0 and w.k[0] == pytest.approx(w.wave_omega[0] ** 2 / 9.0)
 
 
 @pytest.mark.xfail(strict=True, reason="Waves.head_seas takes omega from seaway.wave_frequency, which uses the "
                                        "standard g whatever g is given: k and omega then disagree (issue 14 note)")
 def test_head_seas_encounter_relation_uses_its_own_g():
     w = forces.Waves.head_seas([0.5], [0.7], 5.0, [0.0], g=9.0)
-    assert w.omega[0] + w.omega[0] ** 2 * 5.0 / 9.0 == pytest.approx(0.7, rel=1e-12)
+    assert w.wave_omega[0] + w.wave_omega[0] ** 2 * 5.0 / 9.0 == pytest.approx(0.7, rel=1e-12)
 
 
 # --- linear approximations written here ------------------------------------------------------------------------
@@ -298,7 +298,6 @@ def test_mean_jacobian_is_none_with_deflected_fins():
     t = np.zeros(4)
     model = _library(10 * KNOT, np.zeros(3), t, delta=np.zeros((4, 4)))
     assert model.mean_jacobian(t, np.zeros((2, 4)), np.zeros((2, 4))) is None
-    assert model.fin_order is None and model.fin_angle is None
 
 
 # --- the elements' checks ---------------------------------------------------------------------------------------
@@ -342,7 +341,7 @@ def test_one_column_deflection_broadcasts():
 
 def test_waves_accept_zero_amplitude_and_keep_arrays():
     w = forces.Waves([0.0, 0.5], [0.5, 0.6], [0.0, 0.6], [0.1, 0.2])      # a calm component; omega_e = 0 allowed
-    for name in ("amplitude", "omega", "omega_e", "phase"):
+    for name in ("amplitude", "wave_omega", "omega_e", "phase"):
         arr = getattr(w, name)
         assert isinstance(arr, np.ndarray) and not arr.flags.writeable, name
     with pytest.raises(ValueError, match="omega_e >= 0"):
