@@ -11,6 +11,10 @@ machine is shared. The repository itself is never modified.
     python tests/mutation/mutants.py --rerun-survivors forces   # after adding tests: re-test the survivors only
     python tests/mutation/mutants.py --report-only forces       # print the summary of an existing run again
 
+Caveat: when --rerun-survivors changes a module's test subset (setup.cfg), mutmut forgets the earlier results, so
+the summary then counts only the re-run mutants; add the earlier summary's killed and timeout counts (the earlier
+summary.json is kept as summary-before-rerun.json).
+
 Prints, per module, killed / survived / other, the score and the survivors, and writes
 ``$MUTANTS_DIR/<module>/summary.json``. Equivalent mutants (a change that cannot alter any result) are listed
 with the reason in :data:`EQUIVALENT` and counted apart.
@@ -154,6 +158,8 @@ def rerun_survivors(dest: Path, module: str, env: dict):
     for target in (dest / "tests", dest / "mutants" / "tests"):
         shutil.copytree(ROOT / "tests", target, dirs_exist_ok=True,
                         ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    if (dest / "summary.json").exists():
+        shutil.copy2(dest / "summary.json", dest / "summary-before-rerun.json")
     _config(dest, module)                     # the module's current test subset
     shutil.copy2(dest / "setup.cfg", dest / "mutants" / "setup.cfg")
     names = [n for n, s in _status(dest).items() if s == "survived"]
