@@ -277,7 +277,7 @@ class Waves:
         here is the one place where the force laws meet :mod:`swathlib.seaway`'s ``speed_knots``.
         """
         omega_e = np.atleast_1d(np.asarray(omega_e, dtype=float))
-        return cls(amplitude, seaway.wave_frequency(omega_e, speed / KNOT), omega_e, phase, g)
+        return cls(amplitude, seaway.wave_frequency(omega_e, speed / KNOT, g=g), omega_e, phase, g)
 
 
 def _orbital_velocities(waves: Waves | None, x, z, t):

@@ -101,6 +101,7 @@ DEFAULT_OPTIONS = {
     "fixed_point": {},
 }
 _TINY = 1e-300
+_R0_FLOOR = 1e-6   # smallest scale of a DOF's first residual in the divergence test, relative to the largest
 _FD_STEP = 1.5e-8  # relative finite-difference step of tangent_linearization (~ sqrt(eps))
 
 
@@ -314,7 +315,9 @@ class _Monitor:
         if done:
             return True
         if self._r0 is None:
-            self._r0 = np.maximum(ev.rnorm, _TINY)
+            # a DOF that starts exactly solved (r0 = 0, e.g. a linear DOF) is scaled by the others'
+            # residual, so that its round-off residual is not read as a growth of 1e+288
+            self._r0 = np.maximum(ev.rnorm, max(_TINY, _R0_FLOOR * float(np.max(ev.rnorm))))
         g = float(np.max(ev.rnorm / self._r0))
         self.growth.append(g)
         if g > DIVERGENCE_FACTOR * min(self.growth):

@@ -109,15 +109,16 @@ def encounter_frequency(omega, speed_knots: float, heading_deg: float = 180.0):
     return w - w**2 * u * math.cos(math.radians(heading_deg)) / G
 
 
-def wave_frequency(omega_e, speed_knots: float, heading_deg: float = 180.0):
+def wave_frequency(omega_e, speed_knots: float, heading_deg: float = 180.0, g: float = G):
     """Wave frequency omega whose encounter frequency is ``omega_e`` (inverse of :func:`encounter_frequency`).
 
     In head and beam-to-head seas (cos beta <= 0) the map is one to one; in following seas it is
-    not, and this function refuses.
+    not, and this function refuses. ``g`` is the gravity of the deep-water dispersion relation
+    k = omega^2 / g (default the standard value), so that a caller with its own g stays consistent.
     """
     u = _speed(speed_knots)
     we = np.asarray(omega_e, dtype=float)
-    c = -u * math.cos(math.radians(heading_deg)) / G   # omega_e = omega + c omega^2
+    c = -u * math.cos(math.radians(heading_deg)) / g   # omega_e = omega + c omega^2
     if abs(c) < 1e-15:
         return we.copy()
     if c < 0:

@@ -218,8 +218,6 @@ def test_waves_checks_and_gravity():
     assert w.g == 9.0 and w.k[0] == pytest.approx(w.wave_omega[0] ** 2 / 9.0)
 
 
-@pytest.mark.xfail(strict=True, reason="Waves.head_seas takes omega from seaway.wave_frequency, which uses the "
-                                       "standard g whatever g is given: k and omega then disagree (issue 14 note)")
 def test_head_seas_encounter_relation_uses_its_own_g():
     w = forces.Waves.head_seas([0.5], [0.7], 5.0, [0.0], g=9.0)
     assert w.wave_omega[0] + w.wave_omega[0] ** 2 * 5.0 / 9.0 == pytest.approx(0.7, rel=1e-12)

@@ -64,16 +64,13 @@ def test_own_transforms_are_inverse():
     np.testing.assert_allclose(analyse(synthesise(X)), X, atol=1e-12)
 
 
-#: newton_krylov: its divergence monitor divides each DOF's residual norm by its value at the first iterate
-#: (nfd._Monitor.record, ``rnorm / max(r0, TINY)``); the linear DOF starts at exactly zero, so the round-off
-#: residual (1e-12) that a Krylov step leaves there reads as a growth of 1e+288 and the solve raises
-#: "diverging" at iteration 1. A bug of the monitor, not of this test (reported with issue 14).
-NK_ZERO_RESIDUAL_DOF = pytest.mark.xfail(raises=nfd.ConvergenceError, strict=True,
-                                         reason="nfd divergence monitor: a DOF with zero initial residual")
+#: newton_krylov used to raise "diverging" at iteration 1 here: its divergence monitor divided each DOF's
+#: residual norm by its value at the first iterate, and the linear DOF starts at exactly zero, so the
+#: round-off residual (1e-12) read as a growth of 1e+288. The monitor now floors that scale at 1e-6 of the
+#: largest DOF's (nfd._R0_FLOOR); this test is the regression check.
 
 
-@pytest.mark.parametrize("method", ["report", "anderson",
-                                    pytest.param("newton_krylov", marks=NK_ZERO_RESIDUAL_DOF)])
+@pytest.mark.parametrize("method", ["report", "anderson", "newton_krylov"])
 def test_every_dof_converged(method):
     """(plain fixed_point, eq. 33 as printed, diverges on this resonant system: its loop gain exceeds 1)"""
     H, f_ext, force = system()
