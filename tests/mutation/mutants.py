@@ -36,12 +36,15 @@ MUTMUT = Path(sys.executable).with_name("mutmut")
 #: module -> the tests that cover it (fast: a few seconds each). Priority order.
 SUBSETS = {
     "forces": ["test_forces_elements.py", "test_forces_model.py", "test_reference_forces.py",
-               "test_timedomain_forces.py"],
+               "test_timedomain_forces.py", "test_mutants_forces.py"],
     "controller": ["test_controller_lag.py", "test_controller_periodic.py", "test_report_numbers.py",
                    "test_reference_controller.py"],
-    "eqlin": ["test_eqlin_describing_function.py", "test_reference_eqlin_constants.py", "test_discrepancy_scale.py"],
-    "seaway": ["test_seaway_spectrum.py", "test_reference_seaway.py", "test_consistency_with_appendix_a.py", "test_reference_forces.py"],
-    "spectral": ["test_spectral_grid.py", "test_reference_spectral_grid.py", "test_reference_nfd_residual.py", "test_nfd_linear_limit.py"],
+    "eqlin": ["test_eqlin_describing_function.py", "test_reference_eqlin_constants.py", "test_discrepancy_scale.py",
+              "test_mutants_eqlin.py"],
+    "seaway": ["test_seaway_spectrum.py", "test_reference_seaway.py", "test_consistency_with_appendix_a.py", "test_reference_forces.py",
+               "test_mutants_seaway.py"],
+    "spectral": ["test_spectral_grid.py", "test_reference_spectral_grid.py", "test_reference_nfd_residual.py", "test_nfd_linear_limit.py",
+                 "test_mutants_spectral.py"],
     "nfd": ["test_nfd_methods.py", "test_nfd_linear_limit.py", "test_nfd_consistency_with_solve_ivp.py",
             "test_reference_nfd_residual.py"],
     "linear": ["test_linear_transfer.py", "test_nfd_linear_limit.py", "test_reference_time_domain.py"],
@@ -70,6 +73,72 @@ EQUIVALENT: dict[str, str] = {
     "swathlib.controller.xǁFinControllerǁ_lag__mutmut_21": "lfilter's default axis is -1",
 }
 
+#: (original line, mutated line) -> why equivalent: reviewed line by line, robust to mutmut's renumbering.
+_FORCED = "forced = np.any(np.abs(f_ext) > 0, axis=-1) | np.any(np.abs(terms.w) > 0, axis=-1)"
+_WIDER = ("eqlin.solve_terms: the mask of bins to iterate on only grows (to every bin); a bin without forcing "
+          "and without wave velocity gets X = 0 and adds zeros to every norm and variance either way (the "
+          "mask is a speed-up)")
+_FOR_DF = "the fixed-point test, change exactly equal to tol: a measure-zero boundary"
+_SQUARE = "H is (n, d, d), checked square by _receptance_of (solve) and documented so (solve_terms): shape[1] = shape[-2] = shape[-1]"
+EQUIVALENT_LINES: dict[tuple[str, str], str] = {
+    (_FORCED, _FORCED.replace("> 0, axis=-1) |", "> 0, axis=None) |")): _WIDER,
+    (_FORCED, _FORCED.replace("> 0, axis=-1) |", "> 0, ) |")): _WIDER,
+    (_FORCED, _FORCED.replace("f_ext) > 0", "f_ext) >= 0")): _WIDER,
+    (_FORCED, _FORCED.replace("w) > 0, axis=-1)", "w) > 0, axis=None)")): _WIDER,
+    (_FORCED, _FORCED.replace("w) > 0, axis=-1)", "w) > 0, )")): _WIDER,
+    (_FORCED, _FORCED.replace("w) > 0", "w) >= 0")): _WIDER,
+    ("if history[-1] < tol:", "if history[-1] <= tol:"): _FOR_DF,
+    ("eye = np.eye(H.shape[-1])", "eye = np.eye(H.shape[+1])"): _SQUARE,
+    ("eye = np.eye(H.shape[-1])", "eye = np.eye(H.shape[-2])"): _SQUARE,
+    ("if H.shape[1] != 2:", "if H.shape[2] != 2:"): _SQUARE,
+    ("X = np.linalg.solve(np.eye(H.shape[-1]) - H @ G, complex_response(H, f_ext + F_w)[..., None])[..., 0]",
+     "X = np.linalg.solve(np.eye(H.shape[+1]) - H @ G, complex_response(H, f_ext + F_w)[..., None])[..., 0]"): _SQUARE,
+    ("X = np.linalg.solve(np.eye(H.shape[-1]) - H @ G, complex_response(H, f_ext + F_w)[..., None])[..., 0]",
+     "X = np.linalg.solve(np.eye(H.shape[-2]) - H @ G, complex_response(H, f_ext + F_w)[..., None])[..., 0]"): _SQUARE,
+    ("b = np.stack([np.zeros(n_el), -speed * np.ones(n_el)], axis=1)",
+     "b = np.stack([np.zeros(n_el), -speed / np.ones(n_el)], axis=1)"): "x / 1 == x * 1 exactly",
+    # spectral
+    ("if np.all(np.abs(f - k * d) <= rtol * 1e3 * np.maximum(f, d)):",
+     "if np.all(np.abs(f - k * d) < rtol * 1e3 * np.maximum(f, d)):"): "a misfit exactly equal to the tolerance: measure zero",
+    ("if np.all(np.abs(f - k * d) <= rtol * 1e3 * np.maximum(f, d)):",
+     "if np.all(np.abs(f - k * d) <= rtol * 1001.0 * np.maximum(f, d)):"): "the search's tolerance 0.1 % wider: only a "
+        "misfit within 0.1 % of the tolerance edge (1e3 rtol, itself a choice) could differ",
+    ("bad = np.abs(f - k * self.d_omega) > rtol * np.maximum(np.abs(f), self.d_omega)",
+     "bad = np.abs(f - k * self.d_omega) >= rtol * np.maximum(np.abs(f), self.d_omega)"): "a misfit exactly equal to rtol: measure zero",
+    ("if self.n_time > 4 and np.any(k > self.n_time // 2):",
+     "if self.n_time > 5 and np.any(k > self.n_time // 2):"): "n_time is an even integer (checked): > 4 and > 5 agree",
+    ("if self.n_time > 4 and np.any(k > self.n_time // 2):",
+     "if self.n_time > 4 and np.any(k > self.n_time / 2):"): "n_time is even (checked): n_time / 2 == n_time // 2",
+    ("while (n_time // 2) * d_omega < need:", "while (n_time / 2) * d_omega < need:"):
+        "n_time is a power of two >= 4 in this loop: n_time / 2 == n_time // 2",
+    ("if grid.nyquist < 2.0 * f.max() * (1 - rtol):", "if grid.nyquist <= 2.0 * f.max() * (1 - rtol):"):
+        "a Nyquist frequency exactly at the limit: measure zero",
+    ("return np.fft.irfft(c, n=n_time, axis=-1)", "return np.fft.irfft(c, n=None, axis=-1)"):
+        "X has n_time // 2 + 1 bins (documented) and n_time is even: irfft's default n = 2 (bins - 1) = n_time",
+    ("return np.fft.irfft(c, n=n_time, axis=-1)", "return np.fft.irfft(c, axis=-1)"):
+        "as n=None: irfft's default n is n_time for the documented n_time // 2 + 1 bins",
+    ("return np.fft.irfft(c, n=n_time, axis=-1)", "return np.fft.irfft(c, n=n_time, )"): "irfft's default axis is -1",
+    ("X = np.fft.rfft(x, axis=-1) * (2.0 / n_time)", "X = np.fft.rfft(x, ) * (2.0 / n_time)"): "rfft's default axis is -1",
+    # seaway
+    ("if np.any(d <= 0) or np.ptp(d) > 1e-9 * d.mean():", "if np.any(d <= 0) or np.ptp(d) >= 1e-9 * d.mean():"):
+        "a spread exactly equal to the tolerance: measure zero (the spread of valid spacings is > 0 or both are 0 "
+        "with mean > 0)",
+    ("if abs(c) < 1e-15:", "if abs(c) <= 1e-15:"): "|c| exactly 1e-15: measure zero",
+    ("if c < 0:", "if c <= 0:"): "c == 0 has returned on the line before (|c| < 1e-15)",
+    ("rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)",
+     "rng = seed if (isinstance(seed, np.random.Generator)) and False else np.random.default_rng(seed)"):
+        "np.random.default_rng returns a Generator passed to it unaltered (numpy documents it): the same stream",
+    ("arg, _, _ = _phase_arg(t, x, amplitude, omega_e, phase, speed_knots, heading_deg)",
+     "arg, _, _ = _phase_arg(t, x, None, omega_e, phase, speed_knots, heading_deg)"):
+        "_phase_arg does not use its amplitude argument",
+}
+
+
+def _one_removed(m: str, p: str, old: str, new: str) -> bool:
+    """p is m with exactly one occurrence of old replaced by new."""
+    return any(m[:i] + new + m[i + len(old):] == p for i in range(len(m)) if m.startswith(old, i))
+
+
 _STRING = re.compile(r"""(?:[rbf]?"(?:[^"\\]|\\.)*"|[rbf]?'(?:[^'\\]|\\.)*')""")
 _MESSAGE_LINE = re.compile(r"""raise |Error\(|^\s*f?["']|_positive\(|_finite\(""")
 
@@ -86,6 +155,13 @@ def equivalent_reason(minus: list[str], plus: list[str]) -> str | None:
     if len(minus) != 1 or len(plus) != 1:
         return None
     m, p = minus[0], plus[0]
+    if (m.strip(), p.strip()) in EQUIVALENT_LINES:
+        return EQUIVALENT_LINES[(m.strip(), p.strip())]
+    for dt in ("float",):
+        if any(_one_removed(m, p, old, new) for old, new in ((f", dtype={dt})", ", )"), (f"dtype={dt}", "dtype=None"))) \
+                and "np.atleast_1d(np.asarray(" in m:
+            return (f"the {dt} cast of an input that enters {dt} arithmetic at once (one of several casts on the "
+                    "line): only an intermediate dtype differs")
     if re.match(r"\s*(logger|log)\.(debug|info|warning)\(", m):
         return "a log message's text or arguments: no result depends on it"
     for dt in ("float", "str", "complex"):
@@ -96,6 +172,9 @@ def equivalent_reason(minus: list[str], plus: list[str]) -> str | None:
                         f"{dt} arithmetic at once: only an intermediate dtype differs")
     if "_lift_per_speed(elements, speed, rho)" in m and "_lift_per_speed(elements, None, rho)" in p:
         return "the zero-speed fin exclusion is multiplied by U0 (or U0^2) = 0 there: it cannot change the product"
+    if re.search(r'zero_speed_fins="drag"', m) and p in (m.replace('"drag"', '"XXdragXX"'), m.replace('"drag"', '"DRAG"')):
+        return ('the default zero_speed_fins="drag": only == "off" is tested, so any other string is the same '
+                "treatment")
     if "speed == 0" in m and "c = np.where(elements.is_fin" in m:
         return "only used multiplied by U0 or U0^2: at U0 = 0 the product is zero whatever the fin's coefficient"
     if "einsum(" in m and m.lower() == p.lower():

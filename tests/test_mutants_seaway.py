@@ -1,0 +1,99 @@
+"""The seaway against formulas written here (Appendix A as printed, deep-water waves), and its input checks
+(mutation survivors of seaway).
+
+* Band variance: ``P = A / w^5 exp(-B / w^4)`` with A = 0.77898, ``B = 97715 / V_w^4``,
+  ``V_w = 18.82 sqrt(H1/3 / 2)`` kn, integrates in closed form: ``int_a^b P = A / (4 B) [exp(-B/b^4) - exp(-B/a^4)]``.
+* Oblique seas (beta = 120 deg) at 10 kn: ``omega_e = w - w^2 U cos(beta) / g`` solved for w by hand,
+  ``zeta = sum a sin(omega_e t - k cos(beta) x + gamma)``, ``u_z = a w e^{kz} cos(...)``, ``u_x = a w e^{kz} cos(beta) sin(...)``.
+"""
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+from swathlib import seaway
+from swathlib.constants import G, KNOT
+
+
+def _band(a, b, h13):
+    vw = 18.82 * math.sqrt(h13 / 2.0)
+    B = 97715.0 / vw ** 4
+    return 0.77898 / (4 * B) * (np.exp(-B / b ** 4) - np.exp(-B / a ** 4))
+
+
+def _wave_omega(we, knots, beta_deg):
+    c = -knots * KNOT * math.cos(math.radians(beta_deg)) / G       # omega_e = w + c w^2
+    return (np.sqrt(1 + 4 * c * np.asarray(we)) - 1) / (2 * c)
+
+
+@pytest.mark.parametrize("we, d, h13", [([0.4, 0.9, 1.4], 0.5, 3.0), ([0.3], 0.4, 3.0), ([1.0, 1.001], 0.001, 3.0),
+                                       ([0.6], 0.6, 0.3)])
+def test_band_variance_is_the_closed_form_integral_at_zero_speed(we, d, h13):
+    """To 1e-11: the quadrature is relative (epsrel 1e-10, no absolute floor), also for a band holding
+    1e-26 m^2 (h13 = 0.3 m below 0.9 rad/s), where an absolute floor would stop at 1e-9."""
+    we = np.asarray(we)
+    ref = _band(np.maximum(we - d / 2, 0.0), we + d / 2, h13)
+    np.testing.assert_allclose(seaway.band_variance(we, d, h13), ref, rtol=1e-11)
+
+
+def test_band_variance_default_heading_is_head_seas():
+    we, d = np.array([0.6, 0.8]), 0.1
+    lo, hi = _wave_omega(we - d / 2, 10.0, 180.0), _wave_omega(we + d / 2, 10.0, 180.0)
+    np.testing.assert_allclose(seaway.band_variance(we, d, 3.0, 10.0), _band(lo, hi, 3.0), rtol=1e-9)
+
+
+def test_oblique_seas_elevation_and_orbital_velocity():
+    a, we, gamma = np.array([0.5, 0.3]), np.array([0.6, 1.1]), np.array([0.4, 2.0])
+    t = np.linspace(0.0, 20.0, 7)
+    beta, knots, x, z = 120.0, 10.0, 12.0, -4.0
+    w = _wave_omega(we, knots, beta)
+    k = w ** 2 / G
+    cb = math.cos(math.radians(beta))
+    arg = we[:, None] * t[None, :] - (k * cb * x)[:, None] + gamma[:, None]
+    np.testing.assert_allclose(seaway.elevation(t, a, we, gamma, x, knots, beta),
+                               np.sum(a[:, None] * np.sin(arg), axis=0), rtol=1e-12, atol=1e-14)
+    ux, uz = seaway.orbital_velocity(t, a, we, gamma, x, z, knots, beta)
+    mag = (a * w * np.exp(k * z))[:, None]
+    np.testing.assert_allclose(uz, np.sum(mag * np.cos(arg), axis=0), rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(ux, np.sum(mag * cb * np.sin(arg), axis=0), rtol=1e-12, atol=1e-14)
+
+
+def test_uniform_spacing_checks():
+    assert seaway.textbook_amplitudes(3.0, [0.5, 0.6]).shape == (2,)          # two frequencies are enough
+    with pytest.raises(ValueError, match="omega_e needs at least two uniformly spaced frequencies"):
+        seaway.textbook_amplitudes(3.0, [0.5])
+    for bad in ([0.7, 0.6, 0.5], [0.5, 0.5, 0.5], [0.50, 0.51, 0.52 + 1e-9]):
+        with pytest.raises(ValueError, match=r"omega_e must be uniformly spaced and increasing"):
+            seaway.sine_wave_amplitudes(3.0, bad, 0.0)
+
+
+def test_spectrum_of_tiny_frequencies_is_zero_without_warnings():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        np.testing.assert_array_equal(seaway.pierson_moskowitz(np.array([0.0, 1e-300, 1e-80, 1e-3]), 3.0), 0.0)
+
+
+def test_random_phases_from_a_given_generator():
+    gen = np.random.default_rng(5)
+    first = seaway.random_phases(4, gen)
+    second = seaway.random_phases(4, gen)            # the same generator, advanced: other phases
+    assert not np.allclose(first, second)
+    np.testing.assert_array_equal(first, np.random.default_rng(5).uniform(0, 2 * np.pi, 4))
+
+
+def test_messages_name_the_field():
+    with pytest.raises(ValueError, match=r"one-to-one only for heading_deg with cos\(beta\) <= 0 .*following seas"):
+        seaway.wave_frequency(1.0, 10.0, 0.0)
+    with pytest.raises(ValueError, match=r"^d_omega must be a positive"):
+        seaway.band_variance([1.0], -0.1, 3.0)
+    with pytest.raises(ValueError, match=r"^omega must be finite and >= 0 \(rad/s\)$"):
+        seaway.pierson_moskowitz([-1.0], 3.0)
+    with pytest.raises(ValueError, match=r"^h13 \(significant wave height, m\) must be a positive"):
+        seaway.wind_speed_knots(-3.0)
+    with pytest.raises(ValueError, match=r"^h13 \(significant wave height, m\) must be at most 20 m"):
+        seaway.wind_speed_knots(25.0)
+    with pytest.raises(ValueError, match=r"^speed_knots must be a finite number >= 0"):
+        seaway.encounter_frequency(1.0, -1.0)
+    with pytest.raises(ValueError, match=r"^z must be <= 0"):
+        seaway.orbital_velocity([0.0], [0.1], [1.0], [0.0], 0.0, 1.0)
