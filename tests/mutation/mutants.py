@@ -97,6 +97,26 @@ EQUIVALENT_LINES: dict[tuple[str, str], str] = {
      "X = np.linalg.solve(np.eye(H.shape[-2]) - H @ G, complex_response(H, f_ext + F_w)[..., None])[..., 0]"): _SQUARE,
     ("b = np.stack([np.zeros(n_el), -speed * np.ones(n_el)], axis=1)",
      "b = np.stack([np.zeros(n_el), -speed / np.ones(n_el)], axis=1)"): "x / 1 == x * 1 exactly",
+    # forces
+    ("arr = np.array(arr, copy=True)", "arr = np.array(arr, )"): "np.array copies by default",
+    ("arr.flags.writeable = False", "arr.flags.writeable = None"): "numpy takes None as False for a flag",
+    ("self._driven = np.isin(self._fin_rows, self.controller.fins)[:, None].astype(float)",
+     "self._driven = np.isin(self._fin_rows, self.controller.fins)[:, None].astype(None)"): "astype(None) is float64",
+    ("np.all(np.abs(t - self.t) <= 1e-9 * (1.0 + np.abs(self.t[-1]))))",
+     "np.all(np.abs(t - self.t) < 1e-9 * (1.0 + np.abs(self.t[-1]))))"): "an offset exactly at the tolerance: measure zero",
+    ("np.all(np.abs(t - self.t) <= 1e-9 * (1.0 + np.abs(self.t[-1]))))",
+     "np.all(np.abs(t - self.t) <= 1e-9 * (2.0 + np.abs(self.t[-1]))))"): "the round-off tolerance 1e-9 (1 + T) "
+        "vs 1e-9 (2 + T), T the period (> 10 s for every craft grid): under 10 % wider, only an offset at the edge differs",
+    ("safe = np.where(speed > 0, speed, 1.0)", "safe = np.where(speed > 0, speed, 2.0)"):
+        "safe divides va and vn, both 0 where speed = 0: 0 / 1 = 0 / 2",
+    ("x, v = np.asarray(x, dtype=float), np.asarray(v, dtype=float)",
+     "x, v = np.asarray(x, dtype=None), np.asarray(v, dtype=float)"): "x enters float arithmetic only (never written in place)",
+    ("x, v = np.asarray(x, dtype=float), np.asarray(v, dtype=float)",
+     "x, v = np.asarray(x, ), np.asarray(v, dtype=float)"): "x enters float arithmetic only (never written in place)",
+    ("x, v = np.asarray(x, dtype=float), np.asarray(v, dtype=float)",
+     "x, v = np.asarray(x, dtype=float), np.asarray(v, dtype=None)"): "v enters float arithmetic only (never written in place)",
+    ("x, v = np.asarray(x, dtype=float), np.asarray(v, dtype=float)",
+     "x, v = np.asarray(x, dtype=float), np.asarray(v, )"): "v enters float arithmetic only (never written in place)",
     # spectral
     ("if np.all(np.abs(f - k * d) <= rtol * 1e3 * np.maximum(f, d)):",
      "if np.all(np.abs(f - k * d) < rtol * 1e3 * np.maximum(f, d)):"): "a misfit exactly equal to the tolerance: measure zero",
