@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 from swathlib import eqlin, forces, linear
+from swathlib.controller import FinController
 from test_timedomain_synthetic import GRID, viscous_model
 
 RHO_TEST = 1000.0          # not the library's default, so that a dropped ``rho=`` shows
@@ -276,3 +277,43 @@ def test_dataset_names_units_and_iteration_axis():
     np.testing.assert_array_equal(ds.iteration.values, np.arange(1, res.iterations + 1))
     assert ds.iteration.attrs["long_name"] == "equivalent-linearization iteration"
     assert ds.attrs["linearization"] == "describing_function"
+
+
+@pytest.mark.parametrize("method", eqlin.METHODS)
+def test_linearization_scale_passes_every_option_on(method):
+    """The scaled solve at 0 kn, fins off, rho 1000: c is the reference's at the scaled sea; tol, max_iter and
+    relaxation reach its iteration."""
+    coeffs, f_ext, model, _ = viscous_model(0.0)
+    el, waves, s = model.elements, model.waves, 0.7
+    H = linear.receptance(coeffs)
+    uz = _uz(waves, el, GRID)
+    kw = dict(method=method, zero_speed_fins="off", rho=RHO_TEST, linearization_scale=s)
+    res = eqlin.solve(coeffs, GRID, f_ext, el, waves, 0.0, tol=1e-13, **kw)
+    c = _coefficients(_velocity(s * res.X, el, 0.0, GRID.omega, s * uz), el, 0.0, s * uz, method, RHO_TEST,
+                      fins_off=True)
+    c = np.broadcast_to(c, res.coefficients.shape)
+    forced = np.abs(res.X).max(axis=1) > 0
+    np.testing.assert_allclose(res.coefficients[forced][:, ~el.is_fin], c[forced][:, ~el.is_fin], rtol=1e-7)
+    X = _linear_response(H, f_ext, np.where(el.is_fin, 0.0, res.coefficients), el, 0.0, GRID.omega, uz)
+    np.testing.assert_allclose(res.X, X, rtol=1e-9, atol=1e-12 * np.abs(X).max())
+    loose = eqlin.solve(coeffs, GRID, f_ext, el, waves, 0.0, tol=1e-2, **kw)
+    assert loose.iterations < res.iterations and loose.residuals[-1] < 1e-2
+    assert eqlin.solve(coeffs, GRID, f_ext, el, waves, 0.0, relaxation=0.0, **kw).iterations == 2
+    with pytest.raises(RuntimeError, match=r"did not converge to tol=1e-13 in 2 iterations"):
+        eqlin.solve(coeffs, GRID, f_ext, el, waves, 0.0, tol=1e-13, max_iter=2, **kw)
+
+
+def test_refusals_name_the_problem_and_the_way_out():
+    coeffs, f_ext, model, _ = viscous_model(10.0)
+    with pytest.raises(eqlin.ControllerNotSupported, match=r"cannot take the fin controller .*use nfd or timedomain$"):
+        eqlin.solve(coeffs, GRID, f_ext, model.elements, model.waves, model.speed, controller=FinController())
+    H3 = np.tile(np.eye(3, dtype=complex), (GRID.n_bins, 1, 1))
+    with pytest.raises(ValueError, match=r"^the viscous elements act in heave and pitch: the system must have 2 DOFs$"):
+        eqlin.solve(H3, GRID, np.zeros((GRID.n_bins, 3)), model.elements, model.waves, model.speed)
+
+
+def test_dataset_attributes():
+    coeffs, f_ext, model, _ = viscous_model(10.0)
+    ds = eqlin.solve_model(coeffs, GRID, f_ext, model, linearization_scale=0.5).to_dataset()
+    assert ds.attrs["linearization_scale"] == 0.5
+    assert ds.residual.attrs["long_name"] == "max_j ||X_j(new) - X_j(old)|| / ||X_j(new)||"
