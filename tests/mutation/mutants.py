@@ -80,6 +80,7 @@ _WIDER = ("eqlin.solve_terms: the mask of bins to iterate on only grows (to ever
           "mask is a speed-up)")
 _FOR_DF = "the fixed-point test, change exactly equal to tol: a measure-zero boundary"
 _SQUARE = "H is (n, d, d), checked square by _receptance_of (solve) and documented so (solve_terms): shape[1] = shape[-2] = shape[-1]"
+_FB = "d_omega = float(omega[1] - omega[0]) if omega.ndim == 1 and omega.size >= 2 else 0.0"
 EQUIVALENT_LINES: dict[tuple[str, str], str] = {
     (_FORCED, _FORCED.replace("> 0, axis=-1) |", "> 0, axis=None) |")): _WIDER,
     (_FORCED, _FORCED.replace("> 0, axis=-1) |", "> 0, ) |")): _WIDER,
@@ -139,6 +140,13 @@ EQUIVALENT_LINES: dict[tuple[str, str], str] = {
         "as n=None: irfft's default n is n_time for the documented n_time // 2 + 1 bins",
     ("return np.fft.irfft(c, n=n_time, axis=-1)", "return np.fft.irfft(c, n=n_time, )"): "irfft's default axis is -1",
     ("X = np.fft.rfft(x, axis=-1) * (2.0 / n_time)", "X = np.fft.rfft(x, ) * (2.0 / n_time)"): "rfft's default axis is -1",
+    (_FB, _FB.replace("omega[1] - omega[0]", "omega[1] + omega[0]")): "an accepted omega has omega[0] = 0 (to "
+        "1e-12 d_omega, the check below): the two spacings agree",
+    (_FB, _FB.replace("omega.size >= 2", "omega.size > 2")): "size 2 is rejected by the size >= 3 check below "
+        "whatever d_omega is",
+    (_FB, _FB.replace("omega.size >= 2", "omega.size >= 3")): "as the size > 2 mutant: size 2 is rejected below",
+    (_FB, _FB.replace("else 0.0", "else 1.0")): "the else case (not 1-D or fewer than 2 values) is rejected by the "
+        "ndim / size checks below before d_omega is looked at",
     # seaway
     ("if np.any(d <= 0) or np.ptp(d) > 1e-9 * d.mean():", "if np.any(d <= 0) or np.ptp(d) >= 1e-9 * d.mean():"):
         "a spread exactly equal to the tolerance: measure zero (the spread of valid spacings is > 0 or both are 0 "
