@@ -97,3 +97,31 @@ def test_messages_name_the_field():
         seaway.encounter_frequency(1.0, -1.0)
     with pytest.raises(ValueError, match=r"^z must be <= 0"):
         seaway.orbital_velocity([0.0], [0.1], [1.0], [0.0], 0.0, 1.0)
+
+
+def _tail_frequencies(ratio, h13):
+    """Three uniform encounter frequencies d/2, 3d/2, 5d/2 at 0 kn whose bands (0 to 3d) hold ``ratio``
+    times H1/3^2 / 16, from the closed form: A / (4 B) exp(-B / (3 d)^4)."""
+    vw = 18.82 * math.sqrt(h13 / 2.0)
+    B = 97715.0 / vw ** 4
+    r = ratio * (h13 ** 2 / 16.0) / (0.77898 / (4 * B))
+    d = (B / -math.log(r)) ** 0.25 / 3.0
+    return np.array([0.5, 1.5, 2.5]) * d
+
+
+def test_no_wave_meets_the_craft_below_1e9_of_the_variance():
+    h13 = 3.0
+    ok = _tail_frequencies(1.05e-9, h13)
+    np.testing.assert_allclose(np.sum(seaway.sine_wave_amplitudes(h13, ok, 0.0) ** 2 / 4), 1.05e-9 * h13 ** 2 / 16,
+                               rtol=1e-6)
+    low = _tail_frequencies(0.95e-9, h13)
+    with pytest.raises(ValueError, match=rf"^at speed_knots=0\.0 no wave meets the craft at these encounter "
+                                         rf"frequencies \({low[0]:.3g}-{low[-1]:.3g} rad/s map to wave frequencies "
+                                         r"where the spectrum holds less than 1e-9 of its variance\): choose a realistic speed$"):
+        seaway.sine_wave_amplitudes(h13, low, 0.0)
+
+
+def test_integer_frequencies_are_frequencies():
+    np.testing.assert_array_equal(seaway.pierson_moskowitz(np.array([1, 2, 10000]), 3.0),
+                                  seaway.pierson_moskowitz(np.array([1.0, 2.0, 10000.0]), 3.0))
+    assert seaway.wave_frequency(np.array([1, 2]), 0.0).dtype == float
