@@ -125,3 +125,10 @@ def test_integer_frequencies_are_frequencies():
     np.testing.assert_array_equal(seaway.pierson_moskowitz(np.array([1, 2, 10000]), 3.0),
                                   seaway.pierson_moskowitz(np.array([1.0, 2.0, 10000.0]), 3.0))
     assert seaway.wave_frequency(np.array([1, 2]), 0.0).dtype == float
+
+
+def test_the_largest_sea_is_accepted_and_the_underflow_is_exactly_zero():
+    assert seaway.wind_speed_knots(20.0) == pytest.approx(18.82 * math.sqrt(10.0), rel=1e-12)   # "at most 20 m"
+    vw = 18.82 * math.sqrt(3.0 / 2.0)
+    w = (97715.0 / 745.5) ** 0.25 / vw             # exp(-745.5) is below the smallest double: P is 0 there
+    assert seaway.pierson_moskowitz(np.array([w]), 3.0)[0] == 0.0

@@ -148,6 +148,17 @@ EQUIVALENT_LINES: dict[tuple[str, str], str] = {
     (_FB, _FB.replace("else 0.0", "else 1.0")): "the else case (not 1-D or fewer than 2 values) is rejected by the "
         "ndim / size checks below before d_omega is looked at",
     # seaway
+    ("if not np.sum(m0) > 1e-9 * _h13(h13) ** 2 / 16.0:", "if not np.sum(m0) >= 1e-9 * _h13(h13) ** 2 / 16.0:"):
+        "a variance exactly at the threshold: measure zero",
+    ("with np.errstate(divide=\"ignore\", over=\"ignore\", invalid=\"ignore\", under=\"ignore\"):",
+     "with np.errstate(divide=\"ignore\", over=\"ignore\", invalid=\"ignore\", under=None):"):
+        "numpy ignores underflow by default",
+    ("with np.errstate(divide=\"ignore\", over=\"ignore\", invalid=\"ignore\", under=\"ignore\"):",
+     "with np.errstate(divide=\"ignore\", over=\"ignore\", invalid=\"ignore\", ):"): "numpy ignores underflow by default",
+    ("return np.where((w > 0) & (decay < 745.0), p, 0.0)", "return np.where((w >= 0) & (decay < 745.0), p, 0.0)"):
+        "at w = 0 the decay is inf, so decay < 745 is False there either way",
+    ("return np.where((w > 0) & (decay < 745.0), p, 0.0)", "return np.where((w > 0) & (decay <= 745.0), p, 0.0)"):
+        "a decay exactly 745: measure zero",
     ("if np.any(d <= 0) or np.ptp(d) > 1e-9 * d.mean():", "if np.any(d <= 0) or np.ptp(d) >= 1e-9 * d.mean():"):
         "a spread exactly equal to the tolerance: measure zero (the spread of valid spacings is > 0 or both are 0 "
         "with mean > 0)",
