@@ -61,10 +61,10 @@ def test_oblique_seas_elevation_and_orbital_velocity():
 
 def test_uniform_spacing_checks():
     assert seaway.textbook_amplitudes(3.0, [0.5, 0.6]).shape == (2,)          # two frequencies are enough
-    with pytest.raises(ValueError, match="omega_e needs at least two uniformly spaced frequencies"):
+    with pytest.raises(ValueError, match="^omega_e needs at least two uniformly spaced frequencies to define the band width$"):
         seaway.textbook_amplitudes(3.0, [0.5])
     for bad in ([0.7, 0.6, 0.5], [0.5, 0.5, 0.5], [0.50, 0.51, 0.52 + 1e-9]):
-        with pytest.raises(ValueError, match=r"omega_e must be uniformly spaced and increasing"):
+        with pytest.raises(ValueError, match=r"^omega_e must be uniformly spaced and increasing \(the band width is the spacing\)$"):
             seaway.sine_wave_amplitudes(3.0, bad, 0.0)
 
 
@@ -83,7 +83,8 @@ def test_random_phases_from_a_given_generator():
 
 
 def test_messages_name_the_field():
-    with pytest.raises(ValueError, match=r"one-to-one only for heading_deg with cos\(beta\) <= 0 .*following seas"):
+    with pytest.raises(ValueError, match=r"^wave_frequency is one-to-one only for heading_deg with cos\(beta\) <= 0 \(beam to head seas\); "
+                                         r"following seas have three wave frequencies per encounter frequency$"):
         seaway.wave_frequency(1.0, 10.0, 0.0)
     with pytest.raises(ValueError, match=r"^d_omega must be a positive"):
         seaway.band_variance([1.0], -0.1, 3.0)
@@ -130,5 +131,10 @@ def test_integer_frequencies_are_frequencies():
 def test_the_largest_sea_is_accepted_and_the_underflow_is_exactly_zero():
     assert seaway.wind_speed_knots(20.0) == pytest.approx(18.82 * math.sqrt(10.0), rel=1e-12)   # "at most 20 m"
     vw = 18.82 * math.sqrt(3.0 / 2.0)
-    w = (97715.0 / 745.5) ** 0.25 / vw             # exp(-745.5) is below the smallest double: P is 0 there
+    w = (97715.0 / 745.05) ** 0.25 / vw            # exp(-decay) is taken as 0 from decay 745 on (subnormal)
     assert seaway.pierson_moskowitz(np.array([w]), 3.0)[0] == 0.0
+
+
+def test_a_boolean_is_not_a_height():
+    with pytest.raises(ValueError, match=r"^h13 \(significant wave height, m\) must be a number, got True$"):
+        seaway.wind_speed_knots(True)
