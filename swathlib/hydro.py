@@ -8,7 +8,8 @@ frequency of its FFT grid; the report took them from Lee's strip-theory programm
 ``data/swath6a.toml`` and writes ``data/swath6a_hydro.nc``; :func:`load` reads it back.
 
 - Grid: the encounter frequencies omega_e = k d_omega, k = 0 .. 256 (d_omega = 0.0425 rad/s,
-  n_time = 512: the scenarios' FFT grid, Nyquist 10.88 rad/s), speeds 0 and 10 kn, head seas.
+  n_time = 512: the scenarios' FFT grid, Nyquist 10.88 rad/s), speeds 0, 5, 10, 15 and 20 kn (0 and 10
+  are the speeds of Appendix A's tables), head seas.
 - Capytaine solves the bins up to ``omega_solved_max``, where the mesh still resolves the waves
   (encounter wavelength >= 8 panel radii, Capytaine's own rule). Above it, the tail:
   A(omega) = A_inf + (A(omega_c) - A_inf) (omega_c / omega)^2 with Capytaine's infinite-frequency
@@ -18,14 +19,18 @@ frequency of its FFT grid; the report took them from Lee's strip-theory programm
   B(0) = 0, and the hydrostatic excitation [C33, C35] of a uniform rise of the water. The speed terms
   U/omega^2 and U^2/omega^2 of the forward-speed coefficients have no finite limit there and are not
   included in that bin.
-- 10 kn: ``added_mass`` / ``radiation_damping`` are the zero-speed 3-D coefficients at the encounter
+- Forward speed: ``added_mass`` / ``radiation_damping`` are the zero-speed 3-D coefficients at the encounter
   frequency with the strip-theory speed terms of Salvesen, Tuck and Faltinsen (1970), the approach of
   the report's ref. 1 (Lee). Capytaine's approximate forward-speed model (the m-terms of a uniform
   stream in the body condition, the Green function at the encounter frequency; problems take the wave
   frequency omega, converted from omega_e) is kept for comparison in ``*_capytaine_forward_speed``:
   for this hull its B55 turns negative at 10 kn (an anti-damped pitch, an artefact of neglecting the
-  steady-flow interaction), so it is not the default. ``excitation_force`` at 10 kn is Capytaine's
-  forward-speed diffraction plus Froude-Krylov, the model the geometry was fitted with.
+  steady-flow interaction), so it is not the default. ``excitation_force`` at every forward speed is
+  Capytaine's forward-speed diffraction plus Froude-Krylov (the loads of
+  :func:`swathlib.fitting.capytaine_excitation`, the model the geometry was fitted with), solved in
+  the same Capytaine run as the radiation problems of that speed. At 0 and 10 kn it reproduces
+  Appendix A within the fit's misfit (tests/test_consistency_with_report_tables.py); at 5, 15 and
+  20 kn it is the hull's own prediction (no table to check it against).
 - Excitation convention: ``excitation_force`` is the complex amplitude F per metre of wave amplitude
   such that the load is Re(F exp(+i omega_e t)) for the wave elevation Re(exp(+i omega_e t)) =
   cos(omega_e t) at the origin; equivalently |F| sin(omega_e t + arg F) for the wave sin(omega_e t), so
@@ -49,7 +54,7 @@ from .constants import G, KNOT, RHO
 os.environ.setdefault("CAPYTAINE_CACHE_DIR", str(Path(__file__).resolve().parent.parent / ".cache" / "capytaine"))
 
 __all__ = ["load", "build_database", "compute", "HYDRO_PATH", "PANEL_SIZE", "COARSE_PANEL_SIZE", "D_OMEGA",
-           "N_TIME", "SPEEDS", "DOFS", "stf_speed_corrections", "haskind_excitation", "natural_frequencies",
+           "N_TIME", "SPEEDS", "DOFS", "stf_speed_corrections", "at_speed", "excitation", "haskind_excitation", "natural_frequencies",
            "tail", "encounter_grid"]
 
 LOG = logging.getLogger(__name__)
@@ -57,7 +62,7 @@ LOG = logging.getLogger(__name__)
 HYDRO_PATH = Path(__file__).resolve().parent.parent / "data" / "swath6a_hydro.nc"
 D_OMEGA = 0.0425          #: bin spacing of the scenarios' FFT grid, rad/s
 N_TIME = 512              #: samples per period of that grid (bins 0 .. 256)
-SPEEDS = (0.0, 10.0)      #: knots
+SPEEDS = (0.0, 5.0, 10.0, 15.0, 20.0)   #: knots (0 and 10: Appendix A's tables)
 DOFS = ("Heave", "Pitch")
 PANEL_SIZE = 1.4          #: m, the database mesh (about 1,900 panels)
 COARSE_PANEL_SIZE = 2.5   #: m, the --coarse mesh (about 600 panels)
@@ -226,9 +231,9 @@ def compute(g: hull.Geometry, *, panel_size: float = PANEL_SIZE, stride: int = 1
     for name, j in (("A", 0), ("B", 1), ("F", 2)):
         out[name] = np.stack([_interp_bins(omega, bins, sweeps[s][j], i_c) for s in SPEEDS])
     out["H"] = _interp_bins(omega, bins, sweeps[0.0][3], i_c)
-    a_stf, b_stf = stf_speed_corrections(A0, B0, omega[bins], SPEEDS[1])
-    out["A_stf"] = np.stack([out["A"][0], _interp_bins(omega, bins, a_stf, i_c)])
-    out["B_stf"] = np.stack([out["B"][0], _interp_bins(omega, bins, b_stf, i_c)])
+    stf = [stf_speed_corrections(A0, B0, omega[bins], s) for s in SPEEDS[1:]]
+    out["A_stf"] = np.stack([out["A"][0]] + [_interp_bins(omega, bins, a, i_c) for a, _ in stf])
+    out["B_stf"] = np.stack([out["B"][0]] + [_interp_bins(omega, bins, b, i_c) for _, b in stf])
     for s in range(len(SPEEDS)):
         for key in ("A", "A_stf"):
             out[key][s, 0] = lim[0.0]
@@ -298,11 +303,13 @@ def _attrs(r: dict, g: hull.Geometry, *, panel_size: float, stride: int, seconds
                                  "(numpy's sign; Capytaine's own value is the complex conjugate)",
         "dof_convention": "Heave up; Pitch a right-handed rotation about +y (y to port) through the origin on the mean "
                           "free surface: bow-down positive, as the report's theta",
-        "forward_speed_method": "added_mass / radiation_damping at 10 kn: zero-speed 3-D Capytaine coefficients at the "
-                                "encounter frequency with the strip-theory speed terms of Salvesen, Tuck and Faltinsen "
-                                "(1970); *_capytaine_forward_speed: Capytaine's approximate forward-speed model (its "
-                                "B55 turns negative at 10 kn for this hull, so it is kept for comparison only); "
-                                "excitation_force at 10 kn: Capytaine's forward-speed diffraction + Froude-Krylov",
+        "forward_speed_method": "added_mass / radiation_damping at every forward speed: zero-speed 3-D Capytaine "
+                                "coefficients at the encounter frequency with the strip-theory speed terms of Salvesen, "
+                                "Tuck and Faltinsen (1970); *_capytaine_forward_speed: Capytaine's approximate "
+                                "forward-speed model (its B55 turns negative at 10 kn for this hull, so it is kept for "
+                                "comparison only); excitation_force at every forward speed: Capytaine's forward-speed "
+                                "diffraction + Froude-Krylov, computed from the fitted hull (at 5, 15 and 20 kn there is "
+                                "no table to compare with)",
         "omega_zero_bin": "A(0) of Capytaine at zero speed (rigid free surface), B(0) = 0, excitation [C33, C35]; the "
                           "U/omega^2 and U^2/omega^2 speed terms have no finite limit and are left out of this bin",
         "high_frequency_tail": f"bins above omega_solved_max: A = A_inf + (A(omega_c) - A_inf)(omega_c/omega)^2, "
@@ -327,8 +334,8 @@ def build_database(out: Path | str | None = None, coarse: bool = False, progress
                    craft_path: Path | str | None = None) -> Path:
     """(Re)compute the database of the craft in data/swath6a.toml and write it atomically.
 
-    Full: 1.4 m panels (1,852), every bin up to omega_solved_max (68 bins, to 2.89 rad/s), about
-    4.5 minutes on two cores. ``coarse``: 2.5 m panels, every 4th bin, about 20-30 s; for the drift
+    Full: 1.4 m panels (1,852), every bin up to omega_solved_max (68 bins, to 2.89 rad/s), five
+    speeds (see the attribute ``build_seconds`` for the time it took). ``coarse``: 2.5 m panels, every 4th bin, about 20-30 s; for the drift
     test (tests/test_hydro_coarse_rebuild.py).
     ``python -m swathlib hydro [--out PATH] [--coarse]`` calls this.
     """
@@ -357,11 +364,13 @@ def load(path: Path | str | None = None) -> xr.Dataset:
 def at_speed(ds, speed_knots: float):
     """The database's radiation coefficients at ``speed_knots``, as a one-speed dataset.
 
-    0 and 10 kn are the stored values. Any other speed is computed the way the database computes its
-    10 kn entry (:mod:`swathlib.hydro`): the zero-speed coefficients at the encounter frequency with the
-    Salvesen-Tuck-Faltinsen speed terms (:func:`swathlib.stf_speed_corrections`, polynomial in U0)
-    and the database's high-frequency tail above ``omega_solved_max``. It is the database's own model
-    evaluated at another speed, not an interpolation between 0 and 10 kn.
+    The stored speeds (0, 5, 10, 15, 20 kn) are the stored values, excitation included. Any other
+    speed is computed the way the database computes its forward-speed entries (:mod:`swathlib.hydro`):
+    the zero-speed coefficients at the encounter frequency with the Salvesen-Tuck-Faltinsen speed terms
+    (:func:`swathlib.stf_speed_corrections`, polynomial in U0) and the database's high-frequency tail
+    above ``omega_solved_max``. It is the database's own model evaluated at another speed, not an
+    interpolation between stored speeds. Such a dataset has no excitation (or other speed-dependent
+    variable) at all, rather than the zero-speed one under another label: :func:`excitation` says why.
     """
     s = float(speed_knots)
     if s in [float(v) for v in ds.speed_knots.values]:
@@ -376,10 +385,37 @@ def at_speed(ds, speed_knots: float):
         if i_c < om.size - 1:
             a = tail(om, a, i_c, ds.added_mass_infinite_frequency.values)
             b = tail(om, b, i_c, None)
-    out = base.assign_coords(speed_knots=[s])
+    speed_dependent = [n for n, v in base.data_vars.items()
+                       if "speed_knots" in v.dims and n not in ("added_mass", "radiation_damping")]
+    out = base.drop_vars(speed_dependent).assign_coords(speed_knots=[s])
     out["added_mass"] = (dims, a[None])
     out["radiation_damping"] = (dims, b[None])
     return out
+
+
+def excitation(ds, speed_knots: float, omega_e) -> np.ndarray:
+    """The hull's wave exciting loads F_EXT per metre of wave amplitude at encounter frequencies ``omega_e``.
+
+    (n, 2) complex [heave force N/m, pitch moment N m/m] in the report's phase convention (the
+    attribute ``excitation_convention``: ``|F| sin(omega_e t + arg F)`` for the wave ``sin(omega_e t)``),
+    the database's ``excitation_force`` at one of its speeds. ``omega_e`` must be bins of its grid
+    (the tabulated encounter frequencies of Appendix A are). Capytaine solves the diffraction problem
+    at each speed; a speed the database does not hold is a clear error (no interpolation in speed).
+    """
+    s = float(speed_knots)
+    held = [float(v) for v in ds.speed_knots.values]
+    if s not in held:
+        raise ValueError(f"speed_knots={speed_knots!r}: the hydrodynamic database holds the excitation at "
+                         f"{', '.join(f'{v:g}' for v in held)} kn only; use one of them (or add the speed to "
+                         f"hydro.SPEEDS and rebuild with `python -m swathlib hydro`)")
+    w = np.atleast_1d(np.asarray(omega_e, dtype=float))
+    om = ds.omega.values
+    k = np.rint(w / (om[1] - om[0])).astype(int)
+    if np.any(k < 0) or np.any(k >= om.size) or not np.allclose(om[np.clip(k, 0, om.size - 1)], w, rtol=0, atol=1e-9):
+        raise ValueError(f"omega_e must be bins of the database's grid (multiples of {om[1] - om[0]:.4g} rad/s "
+                         f"up to {om[-1]:.4g}), got {w!r}")
+    f = ds.excitation_force.sel(speed_knots=s).transpose("omega", "influenced_dof").values
+    return f[k][:, [list(ds.influenced_dof.values).index(d) for d in DOFS]]
 
 
 def natural_frequencies(ds: xr.Dataset, speed_knots: float = 0.0) -> dict:
