@@ -14,11 +14,13 @@ second with *ensembles*; both are built on one point-problem builder and one swe
   strip-theory speed terms), the sine waves keep the encounter frequencies (the FFT bins) of the
   nearer table -- the 0 kn table at 0 kn, the 10 kn table at any other speed -- with amplitudes
   from the Pierson-Moskowitz spectrum at the actual speed (:func:`swathlib.seaway.sine_wave_amplitudes`),
-  and the wave exciting loads per metre of wave amplitude are that table's (the database's
-  Haskind excitation is not used, so that 0 and 10 kn reproduce the scenarios exactly). That the
-  loads per unit amplitude at fixed encounter frequency change little with speed is an
-  *assumption* of the map; it moves the forcing, not the convergence question, which is governed
-  by H and the force's linearization.
+  and the wave exciting loads per metre of wave amplitude are the *hull's own* at that speed
+  (:func:`swathlib.hydro.excitation`: Capytaine's diffraction plus Froude-Krylov loads of the fitted
+  geometry, stored in the database at 0, 5, 10, 15 and 20 kn). At 0 and 10 kn they reproduce
+  Appendix A's tables within the fit's misfit (a few per cent of the peak), not exactly: the
+  scenarios keep the tabulated loads, as the report did, so a study point at a scenario's speed has
+  the scenario's H, waves and phases but not bit for bit its F_EXT. Every study dataset says so in
+  its attribute ``excitation``.
 * :func:`convergence_map` -- every NFD method at every point of a grid, with the iterations (or the
   iteration at which it raised :class:`swathlib.nfd.ConvergenceError`) and the loop gain
   ``rho = max_k spectral_radius(H(omega_k) G(omega_k))`` of the tangent linearization G at the
@@ -54,7 +56,7 @@ from . import forces, hydro, io, linear, nfd, report, scenarios, seaway, spectra
 from .constants import KNOT
 from .controller import FinController
 
-__all__ = ["build_point", "solve_point", "convergence_map", "predicted_fixed_point", "sweep",
+__all__ = ["build_point", "hull_excitation", "EXCITATION", "solve_point", "convergence_map", "predicted_fixed_point", "sweep",
            "ensembles", "ensemble_realization", "seed_point", "sweep_timing", "loop_gain_at", "significant_amplitude",
            "load", "main", "GAMMA", "MAP_AXES"]
 
@@ -117,8 +119,9 @@ def build_point(speed_knots=10.0, h13=report.H13_SEA_STATE_6, gain=0.0, drag_sca
     phase : (..., m) array, optional
         Phases to use instead of the seed's; leading axes are a batch of realisations.
 
-    At 0 and 10 kn, open loop and the report's H1/3 this is the scenario's problem (same H, loads
-    and phases; the amplitudes are the spectrum's, not the printed ones, unless h13 = 4.57 m).
+    At 0 and 10 kn, open loop and the report's H1/3 this is the scenario's problem but for F_EXT: same
+    H, waves and phases (the amplitudes are the spectrum's, not the printed ones, unless h13 = 4.57 m),
+    and the hull's loads (:func:`hull_excitation`) instead of the tabulated ones.
     """
     craft, _ = _inputs()
     s = float(speed_knots)
@@ -126,6 +129,7 @@ def build_point(speed_knots=10.0, h13=report.H13_SEA_STATE_6, gain=0.0, drag_sca
         raise ValueError(f"speed_knots must be >= 0, got {speed_knots!r}")
     table = report.appendix_a(_table_speed(s))
     we = table.omega_e.values
+    loads = hull_excitation(s, we)          # a speed the database does not hold is a clear error
     grid, coeffs, H = _receptance(s, int(n_time))
     if s == _table_speed(s) and math.isclose(h13, report.H13_SEA_STATE_6):
         amplitude = table.amplitude_corrected.values
@@ -133,9 +137,7 @@ def build_point(speed_knots=10.0, h13=report.H13_SEA_STATE_6, gain=0.0, drag_sca
         amplitude = seaway.sine_wave_amplitudes(h13, we, s)
     if phase is None:
         phase = seaway.random_phases(we.size, int(seed))
-    loads = np.stack([table.force_amplitude.values, table.moment_amplitude.values], -1)
-    phases = np.stack([table.force_phase.values, table.moment_phase.values], -1)
-    f_ext, wave = linear.sine_wave_forcing(grid, we, amplitude, loads, phases, phase)
+    f_ext, wave = linear.sine_wave_forcing(grid, we, amplitude, np.abs(loads), np.angle(loads), phase)
     elements = scenarios._elements(craft, float(drag_scale))
     controller = FinController(gain=gain * GAMMA) if (gain > 0 and s > 0) else None
     waves = forces.Waves.head_seas(amplitude, we, s * KNOT, phase)
@@ -143,7 +145,21 @@ def build_point(speed_knots=10.0, h13=report.H13_SEA_STATE_6, gain=0.0, drag_sca
     scn = scenarios.Scenario("study", _table_speed(s), h13=h13, seed=int(seed), controller=controller is not None,
                              gain=gain * GAMMA, n_time=int(n_time), drag_scale=float(drag_scale))
     return scenarios.Problem(scn, grid, table, amplitude, np.asarray(phase), wave, f_ext, coeffs, H, elements,
-                             waves, model, {"speed_knots": s, "gain_gamma": float(gain)})
+                             waves, model, {"speed_knots": s, "gain_gamma": float(gain), "excitation": EXCITATION})
+
+
+#: What every study point takes as F_EXT (the attribute ``excitation`` of the study datasets).
+EXCITATION = ("the hull's own wave exciting loads at the point's speed (hydro.excitation: Capytaine diffraction + "
+              "Froude-Krylov of the fitted geometry, data/swath6a_hydro.nc at 0, 5, 10, 15, 20 kn), at the "
+              "encounter frequencies of Appendix A's 0 kn table at 0 kn and of its 10 kn table at other speeds; "
+              "amplitudes from the Pierson-Moskowitz spectrum at the actual speed (the printed ones at 4.57 m and "
+              "0 or 10 kn). The scenarios keep the tabulated loads.")
+
+
+def hull_excitation(speed_knots: float, omega_e) -> np.ndarray:
+    """(m, 2) complex F_EXT per metre of wave amplitude of the fitted hull at ``speed_knots`` (report's phase)."""
+    _, ds = _inputs()
+    return hydro.excitation(ds, speed_knots, omega_e)
 
 
 def significant_amplitude(X) -> np.ndarray:
@@ -208,7 +224,7 @@ def _map_block(block: xr.Dataset, func, outputs, kwargs) -> xr.Dataset:
 
 
 def sweep(func, coords: dict, outputs, *, chunks=None, client=None, scheduler="threads", num_workers=None,
-          compute=True, **kwargs) -> xr.Dataset:
+          compute=True, progress=False, **kwargs) -> xr.Dataset:
     """Independent solves over the product of ``coords``, through xarray and Dask.
 
     Parameters
@@ -226,6 +242,8 @@ def sweep(func, coords: dict, outputs, *, chunks=None, client=None, scheduler="t
         "processes" or "synchronous") with ``num_workers``.
     compute : bool
         False returns the lazy dataset (compute it later, anywhere).
+    progress : bool or str
+        A tqdm progress bar over the blocks (a str is its description).
 
     Returns
     -------
@@ -242,15 +260,60 @@ def sweep(func, coords: dict, outputs, *, chunks=None, client=None, scheduler="t
     lazy = base.map_blocks(_block_entry, args=(func, tuple(outputs), kwargs), template=template)
     if not compute:
         return lazy
+    desc = progress if isinstance(progress, str) else "sweep"
+    n_blocks = int(np.prod([len(c) for c in template[outputs[0]].chunks]))
     if client is not None:
-        return lazy.compute(scheduler=client.get)
+        return _compute_on_client(lazy, client, outputs[0], desc if progress else None)
     opts = {"num_workers": num_workers} if num_workers and scheduler != "synchronous" else {}
-    if scheduler != "processes":
-        return lazy.compute(scheduler=scheduler, **opts)
-    # one task per submission (dask batches 6 by default, which unbalances a few long chunks), and one
-    # BLAS thread per worker process: a single solve already keeps two cores busy with OpenBLAS threads
-    with _single_blas_thread_children():
-        return lazy.compute(scheduler=scheduler, chunksize=1, **opts)
+    with _BlockProgress(n_blocks, desc, enabled=bool(progress)):
+        if scheduler != "processes":
+            return lazy.compute(scheduler=scheduler, **opts)
+        # one task per submission (dask batches 6 by default, which unbalances a few long chunks), and one
+        # BLAS thread per worker process: a single solve already keeps two cores busy with OpenBLAS threads
+        with _single_blas_thread_children():
+            return lazy.compute(scheduler=scheduler, chunksize=1, **opts)
+
+
+class _BlockProgress:
+    """A tqdm bar advanced by Dask's local schedulers each time a block of the sweep finishes."""
+
+    def __init__(self, n_blocks: int, desc: str, enabled: bool):
+        self.n, self.desc, self.enabled = n_blocks, desc, enabled
+
+    def __enter__(self):
+        if not self.enabled:
+            return self
+        from dask.callbacks import Callback
+        from tqdm.auto import tqdm
+
+        bar = self.bar = tqdm(total=self.n, desc=self.desc)
+
+        def posttask(key, result, dsk, state, worker_id):
+            if isinstance(key, tuple) and str(key[0]).startswith("_block_entry-"):
+                bar.update(1)
+
+        self.cb = Callback(posttask=posttask)
+        self.cb.__enter__()
+        return self
+
+    def __exit__(self, *exc):
+        if self.enabled:
+            self.cb.__exit__(*exc)
+            self.bar.close()
+
+
+def _compute_on_client(lazy: xr.Dataset, client, first_output: str, desc):
+    """Compute on a dask.distributed cluster; with ``desc``, a tqdm bar over the finished blocks."""
+    if desc is None:
+        return lazy.compute(scheduler=client.get)
+    from dask.distributed import as_completed, futures_of
+    from tqdm.auto import tqdm
+
+    persisted = client.persist(lazy)
+    futures = [f for f in futures_of(persisted) if str(f.key[0]).startswith(f"{first_output}-")]
+    for _ in tqdm(as_completed(futures), total=len(futures), desc=desc):
+        pass
+    return persisted.compute(scheduler=client.get)
 
 
 _BLAS_VARS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
@@ -354,9 +417,7 @@ def convergence_map(axes: dict | None = None, *, n_time=512, tol=1e-8, max_iter=
     ds.attrs = {"title": "SWATH 6A: convergence region of the NFD methods",
                 "gamma_rad_per_m_s": GAMMA, "nfd_tol": tol, "max_iter": max_iter, "n_time": n_time,
                 "seconds": seconds, "seed": 1,
-                "excitation": "Appendix A loads per metre of wave amplitude: the 0 kn table at 0 kn, the 10 kn "
-                              "table (its encounter frequencies and loads) at every other speed; amplitudes "
-                              "from the Pierson-Moskowitz spectrum at the actual speed",
+                "excitation": EXCITATION,
                 "radiation": "hydro.at_speed: database coefficients with strip-theory speed terms",
                 **io.provenance(axes=axes, n_time=n_time, tol=tol, max_iter=max_iter, seed=1,
                                 nfd_options=nfd.DEFAULT_OPTIONS)}

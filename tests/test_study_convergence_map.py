@@ -13,12 +13,17 @@ def cmap():
 
 
 def test_build_point_is_the_scenario_at_the_tabulated_speeds():
+    """Same H, waves and phases as the scenario; F_EXT is the hull's (the scenarios keep the tables')."""
     for name in ("scenario1", "scenario3"):
         scn = scenarios.SCENARIOS[name]
         p, q = study.build_point(scn.speed_knots), scenarios.build(scn)
         np.testing.assert_array_equal(p.H, q.H)
-        np.testing.assert_array_equal(p.f_ext, q.f_ext)
+        np.testing.assert_array_equal(p.wave, q.wave)
         np.testing.assert_array_equal(p.phase, q.phase)
+        k = np.flatnonzero(np.abs(q.wave))
+        hull = study.hull_excitation(scn.speed_knots, p.grid.omega[k]) * q.wave[k, None]
+        np.testing.assert_allclose(p.f_ext[k], hull, rtol=1e-12, atol=0)
+        assert p.extra["excitation"] == study.EXCITATION
 
 
 def test_build_point_at_other_speeds():
