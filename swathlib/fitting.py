@@ -18,9 +18,10 @@ convention: a load ``|F| sin(omega_e t + arg F)`` for the wave ``sin(omega_e t)`
 - :func:`capytaine_excitation`: Capytaine's diffraction solve plus the Froude-Krylov force, with
   Capytaine's approximate forward-speed model at 10 kn; it confirms and refines.
 
-The fit is a reproducible script (``python -m swathlib.fitting``, about 17 minutes); its result
+The fit is a reproducible script (``python -m swathlib fit``, about 17 minutes); its result
 is stored in ``data/craft_fit.json`` and the craft description it implies in ``data/swath6a.toml``.
-:func:`misfit_table` and :func:`plot_excitation_vs_report` are for the book.
+:func:`misfit_table` and :func:`excitation_vs_report` are for the book (the figure is
+:func:`swathlib.plots.plot_excitation_vs_report`).
 """
 from __future__ import annotations
 
@@ -42,7 +43,7 @@ os.environ.setdefault("CAPYTAINE_CACHE_DIR", str(DATA_DIR.parent / ".cache" / "c
 
 __all__ = ["report_excitation", "fast_excitation", "capytaine_excitation", "misfit_table",
            "misfit_summary", "TARGETS", "SUSPECT_PHASES", "load_fit", "fit", "FIT_PATH",
-           "plot_excitation_vs_report", "excitation_vs_report", "database_excitation_at_report",
+           "excitation_vs_report", "database_excitation_at_report",
            "computed_at_report", "CapytaineModel", "run_fit", "EvaluationBudget"]
 
 LOG = logging.getLogger(__name__)
@@ -379,31 +380,8 @@ def load_fit(path: Path | str = FIT_PATH) -> dict:
     """The stored fit result (``data/craft_fit.json``)."""
     path = Path(path)
     if not path.exists():
-        raise FileNotFoundError(f"{path}: no stored fit; run `python -m swathlib.fitting` to make it")
+        raise FileNotFoundError(f"{path}: no stored fit; run `python -m swathlib fit` to make it")
     return json.loads(path.read_text())
-
-
-def main(argv=None) -> int:
-    import argparse
-
-    ap = argparse.ArgumentParser(prog="python -m swathlib.fitting", description=run_fit.__doc__.splitlines()[0])
-    ap.add_argument("--out", default=str(FIT_PATH))
-    ap.add_argument("--max-evaluations", type=int, default=50)
-    ap.add_argument("--polish-evaluations", type=int, default=16)
-    ap.add_argument("--no-craft", action="store_true", help="do not rewrite data/swath6a.toml")
-    a = ap.parse_args(argv)
-    logging.basicConfig(level=logging.WARNING, format="%(asctime)s %(name)s %(message)s")
-    LOG.setLevel(logging.INFO)
-    res = run_fit(a.out, max_evaluations=a.max_evaluations, polish_evaluations=a.polish_evaluations, progress_file=DATA_DIR.parent / ".cache" / "craft_fit.progress.json")
-    print(json.dumps(res["misfit"], indent=1))
-    if not a.no_craft:
-        from . import craft
-        craft.write_from_fit(res)
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
 
 
 # ---------------------------------------------------------------------------------- for the book
@@ -447,28 +425,5 @@ def excitation_vs_report(ds=None) -> xr.Dataset:
                               "component": np.arange(1, n + 1)})
 
 
-def plot_excitation_vs_report(ax=None, ds=None):
-    """Magnitude and phase of the computed excitation (lines) against Appendix A (markers).
-
-    ``ax``: a 2 x 2 array of matplotlib axes (rows: magnitude, phase; columns: force, moment), made
-    if None. Returns the axes.
-    """
-    import matplotlib.pyplot as plt
-
-    d = excitation_vs_report(ds)
-    if ax is None:
-        _, ax = plt.subplots(2, 2, figsize=(10, 6), sharex=True, constrained_layout=True)
-    for j, (load, unit) in enumerate((("force", "N/m"), ("moment", "N m/m"))):
-        for s, color in zip(SPEEDS_KNOTS, ("C0", "C3")):
-            c = d.computed.sel(speed_knots=s, load=load).values
-            p = d.printed.sel(speed_knots=s, load=load).values
-            w = d.omega_table.sel(speed_knots=s).values
-            ax[0, j].plot(d.omega, np.abs(c), color=color, label=f"Capytaine, {s:g} kn")
-            ax[0, j].plot(w, np.abs(p), "o", color=color, mfc="none", label=f"report, {s:g} kn")
-            ax[1, j].plot(d.omega, np.angle(c), color=color)
-            ax[1, j].plot(w, np.angle(p), "o", color=color, mfc="none")
-        ax[0, j].set_ylabel(f"|{load}| ({unit})")
-        ax[1, j].set_ylabel("phase (rad)")
-        ax[1, j].set_xlabel("encounter frequency (rad/s)")
-    ax[0, 0].legend(fontsize="small")
-    return ax
+if __name__ == "__main__":   # shim: `python -m swathlib.fitting` is `python -m swathlib fit`
+    import runpy, sys; sys.argv[1:1] = ["fit"]; runpy.run_module("swathlib", run_name="__main__")
