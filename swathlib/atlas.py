@@ -52,7 +52,8 @@ from . import craft as craft_mod
 from . import eqlin, hull, hydro, io, nfd, report, scenarios, seaway, spectral, study
 
 __all__ = ["H13", "SPEEDS", "RULES", "N_SEEDS", "STATISTICS", "STATIONS", "ATLAS_FILE", "atlas_point",
-           "el_solve", "rms_error", "emergence_fractions", "compute", "summarise", "headline", "load", "main",
+           "el_solve", "rms_error", "emergence_fractions", "emerged", "EMERGED_FRACTION", "compute", "summarise",
+           "headline", "load", "main",
            "check_point"]
 
 #: Significant wave heights (m): the report's sea state 6 (4.57 m) is on the grid.
@@ -274,7 +275,8 @@ def summarise(raw: xr.Dataset, *, seconds: float = float("nan"), n_time=512, tol
         "radiation": "hydro.at_speed: the database's coefficients at each stored speed (zero-speed Capytaine "
                      "coefficients with the Salvesen-Tuck-Faltinsen speed terms)",
         "drag_scale": 1.0, "controller": "open loop (equivalent linearization cannot take the fin controller)",
-        "nfd_method": f"{nfd.DEFAULT_METHOD}, falling back to {', '.join(scenarios.FALLBACK_METHODS)} "
+        "nfd_method": f"{nfd.DEFAULT_METHOD}, falling back to "
+                      f"{', '.join(m for m in scenarios.FALLBACK_METHODS if m != nfd.DEFAULT_METHOD)} "
                       "(scenarios.solve_nfd)",
         "nfd_tol": tol, "n_time": n_time,
         "rules": "; ".join(f"{r}: eqlin method {m}, linearization_scale {s:.6g}" for r, (m, s) in RULES.items()),
@@ -301,6 +303,18 @@ def _report_discrepancy(speed_knots: float) -> float:
 # ---------------------------------------------------------------------------------------------
 # reading it back
 # ---------------------------------------------------------------------------------------------
+
+#: Fraction of the period (mean over the seeds, worst station) above which a point counts as one
+#: where the hull emerges (:func:`emerged`).
+EMERGED_FRACTION = 0.01
+
+
+def emerged(ds: xr.Dataset) -> xr.DataArray:
+    """(h13, speed_knots) True where the top of the lower hull is out of the water for more than
+    :data:`EMERGED_FRACTION` of the period at its worst station (mean over the seeds): there the
+    model itself (submerged hulls, constant coefficients) is no longer valid, whatever the linearization."""
+    return ds.emergence_fraction.sel(statistic="mean").max("station") > EMERGED_FRACTION
+
 
 def headline(ds: xr.Dataset, threshold: float = 0.05, statistic: str = "mean") -> dict:
     """Per rule, the (H1/3, speed) points where the seed ``statistic`` of the discrepancy is within ``threshold``.

@@ -171,3 +171,59 @@ def format_scenario_benchmark(r: dict) -> str:
             f"-> speedup {r['speedup']:.1f}\n"
             f"time domain at its fastest settings within 2 %: {s}\n"
             f"largest amplitude difference over the significant bins: {100 * r['max_amplitude_rel_diff']:.3f} %")
+
+
+#: Axes of the speedup table (:func:`speedup_table`): drag scale and H1/3 (m).
+SPEEDUP_AXES = {"drag_scale": (0.1, 0.3, 1.0, 3.0, 10.0), "h13": (2.0, 4.57, 7.0)}
+SPEEDUP_FILE = "speedup_table.csv"
+SPEEDUP_COMMAND = "python -c 'from swathlib import bench; bench.write_speedup_table()'"
+
+
+def speedup_table(scenarios_=("scenario3", "scenario1"), axes=None, repeats: int = 3, progress: bool = True):
+    """The fair speedup of NFD over the time domain across the drag scale and H1/3 (the performance appendix).
+
+    Every row is :func:`scenario_benchmark` of one scenario with ``drag_scale`` and ``h13`` overridden
+    (the overrides of ``python -m swathlib run --set``; :func:`swathlib.scenarios.overrides`), in this
+    one process, the time domain at its cheapest settings within 2 % of NFD. Returns a pandas
+    DataFrame with columns ``scenario, speed_knots, drag_scale, h13_m, nfd_seconds, time_domain_seconds,
+    speedup, max_amplitude_rel_diff, td_periods, td_step_s, td_substeps``.
+    """
+    import pandas as pd
+    from tqdm.auto import tqdm
+
+    from . import scenarios
+
+    axes = axes or SPEEDUP_AXES
+    grid = [(s, d, h) for s in scenarios_ for d in axes["drag_scale"] for h in axes["h13"]]
+    rows = []
+    for name, d, h in tqdm(grid, desc="speedup table", disable=not progress):
+        scn = scenarios.SCENARIOS[name].replace(**scenarios.overrides([f"drag_scale={d}", f"h13={h}"]))
+        r = scenario_benchmark(scn, repeats=repeats)
+        st = r["time_domain_settings"]
+        rows.append({"scenario": name, "speed_knots": scn.speed_knots, "drag_scale": d, "h13_m": h,
+                     "nfd_seconds": r["nfd_seconds"], "time_domain_seconds": r["time_domain_seconds"],
+                     "speedup": r["speedup"], "max_amplitude_rel_diff": r["max_amplitude_rel_diff"],
+                     "td_periods": st["periods"], "td_step_s": st["h"], "td_substeps": st["substeps"]})
+    return pd.DataFrame(rows)
+
+
+def write_speedup_table(out=None, **options):
+    """Measure :func:`speedup_table` and write it as CSV (``data/results/speedup_table.csv``) with the
+    command, version, commit and time in ``#`` comment lines (read it with ``pandas.read_csv(path, comment="#")``)."""
+    import os
+    from pathlib import Path
+
+    from . import io, scenarios
+
+    out = Path(out) if out is not None else scenarios.RESULTS_DIR / SPEEDUP_FILE
+    df = speedup_table(**options)
+    prov = io.provenance(axes={k: list(v) for k, v in (options.get("axes") or SPEEDUP_AXES).items()},
+                         repeats=options.get("repeats", 3))
+    head = [f"# {SPEEDUP_COMMAND}", "# fair speedup of NFD over the time domain (swathlib.bench.speedup_table): "
+            "medians in one process; absolute seconds depend on the machine and its load, the ratios less so",
+            *(f"# {k}: {v}" for k, v in prov.items())]
+    tmp = out.with_name(f".{out.name}.tmp{os.getpid()}")
+    tmp.write_text("\n".join(head) + "\n" + df.to_csv(index=False, float_format="%.6g"))
+    os.replace(tmp, out)
+    print(df.to_string(index=False))
+    return out

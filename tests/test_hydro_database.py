@@ -16,7 +16,7 @@ def ds():
 
 
 def test_layout_and_names(ds):
-    assert list(ds.speed_knots.values) == [0.0, 10.0]
+    assert list(ds.speed_knots.values) == [0.0, 5.0, 10.0, 15.0, 20.0]      # contract: at least these
     np.testing.assert_allclose(ds.omega.values, 0.0425 * np.arange(257), atol=1e-12)
     assert list(ds.influenced_dof.values) == ["Heave", "Pitch"] == list(ds.radiating_dof.values)
     assert ds.added_mass.dims == ("speed_knots", "omega", "influenced_dof", "radiating_dof")

@@ -13,11 +13,13 @@ One module per group of chapters, every name re-exported here (``plots.fig4_heav
 - :mod:`.nfd`: chapter 7 (Fig. 3, loop gain, convergence histories, spectrum by bin class);
 - :mod:`.results`: chapters 8-11 (Figs 4-13, equivalent-linearization spread);
 - :mod:`.study`: chapter 12 (convergence map, ensembles, sweep scaling);
+- :mod:`.atlas`: chapter 12's atlas section (equivalent-linearization discrepancy maps);
 - :mod:`._common`: what they share (DOF labels and units, saving a figure, flowchart blocks).
 """
 from __future__ import annotations
 
 from ._common import save_figure
+from .atlas import atlas_context, atlas_map, atlas_maps
 from .controller import controller_response, fig2_controller_flowchart, tustin_step_response
 from .craft import (hull_mesh, hydro_coefficients, plot_excitation_vs_report, plot_radiation_fit,
                     plot_radiation_kernel, transfer_functions)
@@ -42,4 +44,4 @@ __all__ = ["fig14_spectra", "save_figure", "readme_figure", "sine_wave_approxima
            "damping_comparison", "loop_gain_by_frequency", "convergence_histories", "nfd_spectrum",
            "hull_mesh", "hydro_coefficients", "eqlin_discrepancy_spread", "convergence_map",
            "loop_gain_boundary", "ensemble_spectra", "ensemble_discrepancy", "ensemble_significant",
-           "sweep_scaling", "plot_excitation_vs_report"]
+           "sweep_scaling", "plot_excitation_vs_report", "atlas_map", "atlas_maps", "atlas_context"]
