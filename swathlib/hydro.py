@@ -54,7 +54,7 @@ from .constants import G, KNOT, RHO
 os.environ.setdefault("CAPYTAINE_CACHE_DIR", str(Path(__file__).resolve().parent.parent / ".cache" / "capytaine"))
 
 __all__ = ["load", "build_database", "compute", "HYDRO_PATH", "PANEL_SIZE", "COARSE_PANEL_SIZE", "D_OMEGA",
-           "N_TIME", "SPEEDS", "DOFS", "stf_speed_corrections", "at_speed", "excitation", "haskind_excitation", "natural_frequencies",
+           "N_TIME", "SPEEDS", "DOFS", "stf_speed_corrections", "at_speed", "excitation", "speed_sweep", "solves_of", "haskind_excitation", "natural_frequencies",
            "tail", "encounter_grid"]
 
 LOG = logging.getLogger(__name__)
@@ -207,24 +207,31 @@ def _speed_sweep(solver, body, omega, bins, speed, progress, desc):
 
 
 def compute(g: hull.Geometry, *, panel_size: float = PANEL_SIZE, stride: int = 1, progress: bool = True,
-            c: np.ndarray | None = None) -> dict:
+            c: np.ndarray | None = None, known: dict | None = None) -> dict:
     """Solve the database of geometry ``g`` on the encounter grid (numpy arrays, Capytaine's signs).
 
     ``stride`` > 1 solves every stride-th bin (and the last) and interpolates between them (the
     --coarse variant). ``c``: the 2x2 hydrostatic stiffness for the omega = 0 excitation.
-    Returns a dict of arrays over (speed, omega, ...) and the solved bins.
+    ``known``: Capytaine solves already made for this geometry, mesh and grid ({speed: (A, B, F, H)}
+    on the solved bins, and ``"limits"``: {0.0: A(0), inf: A(inf)}; see :func:`solves_of` and
+    :func:`speed_sweep`); those are not solved again, and the result is the same, bit for bit, as
+    solving them here. Returns a dict of arrays over (speed, omega, ...) and the solved bins.
     """
     import capytaine as cpt
 
+    known = dict(known or {})
     omega = encounter_grid()
     body = hull.body(g, panel_size)
     solver = cpt.BEMSolver()
     with _quiet_capytaine():
         bins = _solved_bins(body, omega, 0.0, stride)
         i_c = int(bins[-1])
-        lim = {w: _solve_bin(solver, body, w, 0.0, with_diffraction=False)["A"] for w in (0.0, np.inf)}
-        sweeps = {s: _speed_sweep(solver, body, omega, bins, s, progress, f"{s:g} kn, {len(bins)} bins")
-                  for s in SPEEDS}
+        if "bins" in known and not np.array_equal(known.pop("bins"), bins):
+            raise ValueError("the known solves are on other bins: rebuild the database in full")
+        lim = known.pop("limits", None) or {w: _solve_bin(solver, body, w, 0.0, with_diffraction=False)["A"]
+                                             for w in (0.0, np.inf)}
+        sweeps = {s: known[s] if s in known else
+                  _speed_sweep(solver, body, omega, bins, s, progress, f"{s:g} kn, {len(bins)} bins") for s in SPEEDS}
     out = {"omega": omega, "solved_bins": bins, "i_c": i_c, "A_zero": lim[0.0], "A_inf": lim[np.inf],
            "nb_faces": int(body.mesh.nb_faces)}
     A0, B0 = sweeps[0.0][0], sweeps[0.0][1]
@@ -243,6 +250,39 @@ def compute(g: hull.Geometry, *, panel_size: float = PANEL_SIZE, stride: int = 1
             out[key][s] = tail(omega, out[key][s], i_c, None)
         out["F"][s, 0] = c[:, 0] if c is not None else 0.0     # uniform rise of the water: [C33, C35]
     out["H"][0] = out["F"][0, 0]
+    return out
+
+
+def speed_sweep(speed_knots: float, *, coarse: bool = False, progress: bool = True,
+                craft_path: Path | str | None = None) -> dict:
+    """The Capytaine solves of one speed alone, for :func:`compute`'s ``known`` (speeds in parallel
+    processes): {"bins", speed: (A, B, F, H)} on the solved bins, Capytaine's signs."""
+    import capytaine as cpt
+
+    g = craft_mod.geometry(craft_mod.load(craft_path))
+    panel, stride = (COARSE_PANEL_SIZE, COARSE_STRIDE) if coarse else (PANEL_SIZE, 1)
+    omega = encounter_grid()
+    body = hull.body(g, panel)
+    with _quiet_capytaine():
+        bins = _solved_bins(body, omega, 0.0, stride)
+        sw = _speed_sweep(cpt.BEMSolver(), body, omega, bins, float(speed_knots), progress,
+                          f"{speed_knots:g} kn, {len(bins)} bins")
+    return {"bins": bins, float(speed_knots): sw}
+
+
+def solves_of(ds: xr.Dataset) -> dict:
+    """The Capytaine solves a stored database holds (its solved bins, every speed), for :func:`compute`'s
+    ``known``: the rebuild of a database with more speeds then solves only the new ones."""
+    bins = np.flatnonzero(ds.solved.values)
+    d4 = ("omega", "influenced_dof", "radiating_dof")
+    out = {"bins": bins, "limits": {0.0: ds.added_mass_zero_frequency.values,
+                                    np.inf: ds.added_mass_infinite_frequency.values}}
+    for s in ds.speed_knots.values:
+        a = ds.added_mass_capytaine_forward_speed.sel(speed_knots=s).transpose(*d4).values[bins]
+        b = ds.radiation_damping_capytaine_forward_speed.sel(speed_knots=s).transpose(*d4).values[bins]
+        f = np.conj(ds.excitation_force.sel(speed_knots=s).transpose("omega", "influenced_dof").values[bins])
+        h = np.conj(ds.excitation_force_haskind.transpose("omega", "influenced_dof").values[bins]) if s == 0 else None
+        out[float(s)] = (a, b, f, h)
     return out
 
 
@@ -331,20 +371,30 @@ def _capytaine_version() -> str:
 
 
 def build_database(out: Path | str | None = None, coarse: bool = False, progress: bool = True,
-                   craft_path: Path | str | None = None) -> Path:
+                   craft_path: Path | str | None = None, known: dict | None = None,
+                   reuse: Path | str | None = None) -> Path:
     """(Re)compute the database of the craft in data/swath6a.toml and write it atomically.
 
     Full: 1.4 m panels (1,852), every bin up to omega_solved_max (68 bins, to 2.89 rad/s), five
     speeds (see the attribute ``build_seconds`` for the time it took). ``coarse``: 2.5 m panels, every 4th bin, about 20-30 s; for the drift
     test (tests/test_hydro_coarse_rebuild.py).
-    ``python -m swathlib hydro [--out PATH] [--coarse]`` calls this.
+    ``python -m swathlib hydro [--out PATH] [--coarse]`` calls this (in full). ``reuse``: a stored
+    database of the same craft, mesh and grid whose solves are kept (only the speeds it lacks are
+    solved); ``known``: further solves (:func:`speed_sweep`, e.g. made in parallel processes).
     """
     out = Path(out) if out is not None else HYDRO_PATH
     craft = craft_mod.load(craft_path)
     g = craft_mod.geometry(craft)
     panel, stride = (COARSE_PANEL_SIZE, COARSE_STRIDE) if coarse else (PANEL_SIZE, 1)
+    known = dict(known or {})
+    if reuse is not None:
+        base = load(reuse)
+        if (base.attrs.get("geometry") != repr(g.as_dict()) or float(base.attrs.get("panel_size_m")) != panel
+                or int(base.attrs.get("frequency_stride")) != stride):
+            raise ValueError(f"{reuse}: another craft, mesh or frequency stride; rebuild without reuse")
+        known = {**solves_of(base), **known}
     t0 = time.time()
-    r = compute(g, panel_size=panel, stride=stride, progress=progress, c=_stiffness(craft))
+    r = compute(g, panel_size=panel, stride=stride, progress=progress, c=_stiffness(craft), known=known)
     ds = to_dataset(r, craft, g, panel_size=panel, stride=stride, seconds=time.time() - t0)
     return io.write(ds, out)
 
