@@ -15,6 +15,11 @@ frequency of its FFT grid; the report took them from Lee's strip-theory programm
   A(omega) = A_inf + (A(omega_c) - A_inf) (omega_c / omega)^2 with Capytaine's infinite-frequency
   added mass A_inf, and B(omega) = B(omega_c) (omega_c / omega)^4; the excitation is set to 0 there
   (the report's seaways end at 1.66 rad/s).
+- 5, 15 and 20 kn (no table to check) are solved at every second bin only (the odd bins, on which
+  every sine wave of both tables lies; ``solved_by_speed``) and interpolated between (PCHIP), to halve
+  the cost of the forward-speed solves: on the 10 kn solve that interpolation is within 1 % of the peak
+  load below 1.7 rad/s (the seaways' band), but up to 25 % of the peak pitch moment near 1.8 rad/s,
+  where the forward-speed solve is irregular and no seaway has waves.
 - omega = 0 (the mean): the zero-frequency limit A(0) of Capytaine at zero speed (rigid free surface),
   B(0) = 0, and the hydrostatic excitation [C33, C35] of a uniform rise of the water. The speed terms
   U/omega^2 and U^2/omega^2 of the forward-speed coefficients have no finite limit there and are not
@@ -67,6 +72,9 @@ DOFS = ("Heave", "Pitch")
 PANEL_SIZE = 1.4          #: m, the database mesh (about 1,900 panels)
 COARSE_PANEL_SIZE = 2.5   #: m, the --coarse mesh (about 600 panels)
 COARSE_STRIDE = 4         #: --coarse solves every 4th bin and interpolates between them
+#: The full build solves the speeds beyond Appendix A's at every 2nd bin (the odd bins, where every
+#: sine wave of both tables lies) and interpolates between them; 0 and 10 kn at every bin.
+SPEED_STRIDE = {5.0: 2, 15.0: 2, 20.0: 2}
 _MIN_WAVELENGTH_PANELS = 8.0
 
 _UNITS = {"added_mass": "kg | kg m | kg m^2", "radiation_damping": "N s/m | N s | N m s/rad",
@@ -212,8 +220,8 @@ def compute(g: hull.Geometry, *, panel_size: float = PANEL_SIZE, stride: int = 1
 
     ``stride`` > 1 solves every stride-th bin (and the last) and interpolates between them (the
     --coarse variant). ``c``: the 2x2 hydrostatic stiffness for the omega = 0 excitation.
-    ``known``: Capytaine solves already made for this geometry, mesh and grid ({speed: (A, B, F, H)}
-    on the solved bins, and ``"limits"``: {0.0: A(0), inf: A(inf)}; see :func:`solves_of` and
+    ``known``: Capytaine solves already made for this geometry, mesh and grid ({speed: (A, B, F, H,
+    bins)} on the bins solved at that speed, and ``"limits"``: {0.0: A(0), inf: A(inf)}; see :func:`solves_of` and
     :func:`speed_sweep`); those are not solved again, and the result is the same, bit for bit, as
     solving them here. Returns a dict of arrays over (speed, omega, ...) and the solved bins.
     """
@@ -226,17 +234,20 @@ def compute(g: hull.Geometry, *, panel_size: float = PANEL_SIZE, stride: int = 1
     with _quiet_capytaine():
         bins = _solved_bins(body, omega, 0.0, stride)
         i_c = int(bins[-1])
-        if "bins" in known and not np.array_equal(known.pop("bins"), bins):
-            raise ValueError("the known solves are on other bins: rebuild the database in full")
+        bins_of = {s: _speed_bins(body, omega, s, stride) for s in SPEEDS}
         lim = known.pop("limits", None) or {w: _solve_bin(solver, body, w, 0.0, with_diffraction=False)["A"]
                                              for w in (0.0, np.inf)}
+        for s in set(known) & set(SPEEDS):
+            if not np.array_equal(known[s][4], bins_of[s]):
+                raise ValueError(f"the known solves at {s:g} kn are on other bins: rebuild the database in full")
         sweeps = {s: known[s] if s in known else
-                  _speed_sweep(solver, body, omega, bins, s, progress, f"{s:g} kn, {len(bins)} bins") for s in SPEEDS}
-    out = {"omega": omega, "solved_bins": bins, "i_c": i_c, "A_zero": lim[0.0], "A_inf": lim[np.inf],
+                  (*_speed_sweep(solver, body, omega, bins_of[s], s, progress, f"{s:g} kn, {len(bins_of[s])} bins"),
+                   bins_of[s]) for s in SPEEDS}
+    out = {"omega": omega, "solved_bins": bins, "bins_of": bins_of, "i_c": i_c, "A_zero": lim[0.0], "A_inf": lim[np.inf],
            "nb_faces": int(body.mesh.nb_faces)}
     A0, B0 = sweeps[0.0][0], sweeps[0.0][1]
     for name, j in (("A", 0), ("B", 1), ("F", 2)):
-        out[name] = np.stack([_interp_bins(omega, bins, sweeps[s][j], i_c) for s in SPEEDS])
+        out[name] = np.stack([_interp_bins(omega, bins_of[s], sweeps[s][j], i_c) for s in SPEEDS])
     out["H"] = _interp_bins(omega, bins, sweeps[0.0][3], i_c)
     stf = [stf_speed_corrections(A0, B0, omega[bins], s) for s in SPEEDS[1:]]
     out["A_stf"] = np.stack([out["A"][0]] + [_interp_bins(omega, bins, a, i_c) for a, _ in stf])
@@ -253,10 +264,16 @@ def compute(g: hull.Geometry, *, panel_size: float = PANEL_SIZE, stride: int = 1
     return out
 
 
+def _speed_bins(body, omega, speed_knots: float, stride: int) -> np.ndarray:
+    """The bins solved at one speed: every ``stride``-th, or for the full build (stride 1) the
+    :data:`SPEED_STRIDE` of the speed (and always the last bin, where the tail starts)."""
+    return _solved_bins(body, omega, 0.0, stride if stride > 1 else SPEED_STRIDE.get(float(speed_knots), 1))
+
+
 def speed_sweep(speed_knots: float, *, coarse: bool = False, progress: bool = True,
                 craft_path: Path | str | None = None) -> dict:
     """The Capytaine solves of one speed alone, for :func:`compute`'s ``known`` (speeds in parallel
-    processes): {"bins", speed: (A, B, F, H)} on the solved bins, Capytaine's signs."""
+    processes): {speed: (A, B, F, H, bins)} on the bins solved at that speed, Capytaine's signs."""
     import capytaine as cpt
 
     g = craft_mod.geometry(craft_mod.load(craft_path))
@@ -264,25 +281,25 @@ def speed_sweep(speed_knots: float, *, coarse: bool = False, progress: bool = Tr
     omega = encounter_grid()
     body = hull.body(g, panel)
     with _quiet_capytaine():
-        bins = _solved_bins(body, omega, 0.0, stride)
+        bins = _speed_bins(body, omega, speed_knots, stride)
         sw = _speed_sweep(cpt.BEMSolver(), body, omega, bins, float(speed_knots), progress,
                           f"{speed_knots:g} kn, {len(bins)} bins")
-    return {"bins": bins, float(speed_knots): sw}
+    return {float(speed_knots): (*sw, bins)}
 
 
 def solves_of(ds: xr.Dataset) -> dict:
     """The Capytaine solves a stored database holds (its solved bins, every speed), for :func:`compute`'s
     ``known``: the rebuild of a database with more speeds then solves only the new ones."""
-    bins = np.flatnonzero(ds.solved.values)
     d4 = ("omega", "influenced_dof", "radiating_dof")
-    out = {"bins": bins, "limits": {0.0: ds.added_mass_zero_frequency.values,
-                                    np.inf: ds.added_mass_infinite_frequency.values}}
+    out = {"limits": {0.0: ds.added_mass_zero_frequency.values, np.inf: ds.added_mass_infinite_frequency.values}}
     for s in ds.speed_knots.values:
+        bins = np.flatnonzero(ds.solved_by_speed.sel(speed_knots=s).values if "solved_by_speed" in ds
+                              else ds.solved.values)
         a = ds.added_mass_capytaine_forward_speed.sel(speed_knots=s).transpose(*d4).values[bins]
         b = ds.radiation_damping_capytaine_forward_speed.sel(speed_knots=s).transpose(*d4).values[bins]
         f = np.conj(ds.excitation_force.sel(speed_knots=s).transpose("omega", "influenced_dof").values[bins])
         h = np.conj(ds.excitation_force_haskind.transpose("omega", "influenced_dof").values[bins]) if s == 0 else None
-        out[float(s)] = (a, b, f, h)
+        out[float(s)] = (a, b, f, h, bins)
     return out
 
 
@@ -316,8 +333,11 @@ def to_dataset(r: dict, craft, g: hull.Geometry, *, panel_size: float, stride: i
                                              _UNITS["added_mass"]),
             "added_mass_infinite_frequency": var(("influenced_dof", "radiating_dof"), r["A_inf"], "A(inf)",
                                                  _UNITS["added_mass"]),
-            "solved": var("omega", np.isin(np.arange(len(om)), r["solved_bins"]), "bin solved by Capytaine (else "
+            "solved": var("omega", np.isin(np.arange(len(om)), r["solved_bins"]), "bin solved by Capytaine at 0 and 10 kn (else "
                           "interpolated, limit or tail)", "1"),
+            "solved_by_speed": var(("speed_knots", "omega"), np.stack([np.isin(np.arange(len(om)), r["bins_of"][s])
+                                                                       for s in SPEEDS]),
+                                   "bin solved by Capytaine at that speed (else interpolated, limit or tail)", "1"),
             "wave_omega": var(("speed_knots", "omega"), np.stack([seaway.wave_frequency(om, s) for s in SPEEDS]),
                               "wave frequency of the head-sea wave met at omega", "rad/s"),
         },
@@ -357,6 +377,7 @@ def _attrs(r: dict, g: hull.Geometry, *, panel_size: float, stride: int, seconds
         "omega_solved_max": float(r["omega"][r["i_c"]]),
         "d_omega": D_OMEGA, "n_time": N_TIME, "heading_deg": 180.0, "rho": RHO, "g": G,
         "panel_size_m": panel_size, "nb_faces": r["nb_faces"], "frequency_stride": stride,
+        "frequency_stride_by_speed": repr({s: (stride if stride > 1 else SPEED_STRIDE.get(s, 1)) for s in SPEEDS}),
         "geometry": repr(g.as_dict()), "irregular_frequencies": "no lid: the first irregular frequency of the thin "
                                                                   "struts lies above omega_solved_max",
         "build_seconds": round(seconds, 1), "swathlib_version": __version__, "git_commit": io.git_commit(),

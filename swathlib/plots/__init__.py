@@ -19,7 +19,7 @@ One module per group of chapters, every name re-exported here (``plots.fig4_heav
 from __future__ import annotations
 
 from ._common import save_figure
-from .atlas import atlas_context, atlas_map, atlas_maps
+from .atlas import atlas_context, atlas_map, atlas_maps, excitation_by_speed
 from .controller import controller_response, fig2_controller_flowchart, tustin_step_response
 from .craft import (hull_mesh, hydro_coefficients, plot_excitation_vs_report, plot_radiation_fit,
                     plot_radiation_kernel, transfer_functions)
@@ -44,4 +44,5 @@ __all__ = ["fig14_spectra", "save_figure", "readme_figure", "sine_wave_approxima
            "damping_comparison", "loop_gain_by_frequency", "convergence_histories", "nfd_spectrum",
            "hull_mesh", "hydro_coefficients", "eqlin_discrepancy_spread", "convergence_map",
            "loop_gain_boundary", "ensemble_spectra", "ensemble_discrepancy", "ensemble_significant",
-           "sweep_scaling", "plot_excitation_vs_report", "atlas_map", "atlas_maps", "atlas_context"]
+           "sweep_scaling", "plot_excitation_vs_report", "atlas_map", "atlas_maps", "atlas_context",
+           "excitation_by_speed"]

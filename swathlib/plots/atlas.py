@@ -7,7 +7,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-__all__ = ["atlas_map", "atlas_maps", "atlas_context"]
+__all__ = ["atlas_map", "atlas_maps", "atlas_context", "excitation_by_speed"]
 
 RULE_LABELS = {"describing_function": "describing function (the report's ref. 3)",
                "stochastic": "stochastic (σ of the seaway)",
@@ -99,4 +99,26 @@ def atlas_context(ds):
         ax.set(xlabel="H1/3 (m)", xticks=h, yticks=s)
         ax.set_xticklabels([f"{x:g}" for x in h], fontsize=8)
     axes[0].set_ylabel("speed (kn)")
+    return fig
+
+
+def excitation_by_speed(hydro_ds, omega_max=1.8):
+    """The hull's wave exciting heave force and pitch moment per metre of wave amplitude (magnitudes) at
+    every speed of the database, against encounter frequency, with Appendix A's tables (0 and 10 kn) as markers."""
+    from ..fitting import report_excitation
+
+    sub = hydro_ds.excitation_force.sel(omega=slice(0.2, omega_max)).transpose("speed_knots", "omega", "influenced_dof")
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), layout="constrained", sharex=True)
+    cmap = plt.get_cmap("viridis")
+    speeds = [float(s) for s in sub.speed_knots.values]
+    for j, (ax, label, unit, scale) in enumerate(zip(axes, ("heave force", "pitch moment"), ("MN/m", "MN m/m"),
+                                                     (1e-6, 1e-6))):
+        for i, s in enumerate(speeds):
+            color = cmap(i / max(len(speeds) - 1, 1))
+            ax.plot(sub.omega, scale * np.abs(sub.values[i, :, j]), color=color, label=f"hull, {s:g} kn")
+            if s in (0.0, 10.0):
+                w, tab = report_excitation(s)
+                ax.plot(w, scale * np.abs(tab[:, j]), "o", mfc="none", color=color, label=f"Appendix A, {s:g} kn")
+        ax.set(xlabel="encounter frequency (rad/s)", ylabel=f"|{label}| ({unit})")
+    axes[1].legend(fontsize=7, ncol=2, loc="upper right")
     return fig
