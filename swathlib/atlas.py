@@ -52,7 +52,8 @@ from . import craft as craft_mod
 from . import eqlin, hull, hydro, io, nfd, report, scenarios, seaway, spectral, study
 
 __all__ = ["H13", "SPEEDS", "RULES", "N_SEEDS", "STATISTICS", "STATIONS", "ATLAS_FILE", "atlas_point",
-           "el_solve", "rms_error", "emergence_fractions", "emerged", "EMERGED_FRACTION", "compute", "summarise",
+           "el_solve", "rms_error", "emergence_fractions", "emerged", "EMERGED_FRACTION", "compute", "compute_raw",
+           "summarise",
            "headline", "load", "main",
            "check_point"]
 
@@ -171,9 +172,10 @@ def atlas_point(h13, speed_knots, seed, *, n_time=512, tol=1e-8) -> dict:
 # the grid
 # ---------------------------------------------------------------------------------------------
 
-def compute(h13=H13, speeds=SPEEDS, n_seeds: int = N_SEEDS, *, client=None, scheduler="processes",
-            num_workers=None, progress=True, n_time=512, tol=1e-8) -> xr.Dataset:
-    """The atlas over ``h13`` x ``speeds`` x :data:`RULES`, each point ``n_seeds`` seeds (1 .. n_seeds)."""
+def compute_raw(h13=H13, speeds=SPEEDS, n_seeds: int = N_SEEDS, *, client=None, scheduler="processes",
+                num_workers=None, progress=True, n_time=512, tol=1e-8) -> xr.Dataset:
+    """The sweep over (h13, speed_knots, seed) of :func:`atlas_point`, one variable per output, and its
+    wall time in the attribute ``seconds`` (parts of the grid computed apart combine with ``xr.concat``)."""
     coords = {"h13": [float(h) for h in h13], "speed_knots": [float(s) for s in speeds],
               "seed": list(range(1, int(n_seeds) + 1))}
     for s in coords["speed_knots"]:
@@ -184,9 +186,17 @@ def compute(h13=H13, speeds=SPEEDS, n_seeds: int = N_SEEDS, *, client=None, sche
     raw = study.sweep(atlas_point, coords, OUTPUTS, chunks={"h13": 1, "speed_knots": 1}, client=client,
                       scheduler=scheduler, num_workers=num_workers,
                       progress="equivalent-linearization atlas" if progress else False, n_time=n_time, tol=tol)
-    seconds = time.perf_counter() - t0
-    return summarise(raw, seconds=seconds, n_time=n_time, tol=tol,
+    raw.attrs.update(seconds=time.perf_counter() - t0, n_time=n_time, tol=tol,
                      scheduler="distributed" if client is not None else scheduler)
+    return raw
+
+
+def compute(h13=H13, speeds=SPEEDS, n_seeds: int = N_SEEDS, *, client=None, scheduler="processes",
+            num_workers=None, progress=True, n_time=512, tol=1e-8) -> xr.Dataset:
+    """The atlas over ``h13`` x ``speeds`` x :data:`RULES`, each point ``n_seeds`` seeds (1 .. n_seeds)."""
+    raw = compute_raw(h13, speeds, n_seeds, client=client, scheduler=scheduler, num_workers=num_workers,
+                      progress=progress, n_time=n_time, tol=tol)
+    return summarise(raw, seconds=raw.attrs["seconds"], n_time=n_time, tol=tol, scheduler=raw.attrs["scheduler"])
 
 
 def _stats(a: xr.DataArray) -> xr.DataArray:
