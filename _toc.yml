@@ -13,4 +13,6 @@ chapters:
   - file: book/10_scenario3
   - file: book/11_eqlin_discrepancy
   - file: book/12_beyond
+    sections:
+      - file: book/12b_atlas
   - file: book/13_errata

@@ -68,6 +68,9 @@ RULES = {
     "describing_function_rms": ("describing_function", 1.0 / math.sqrt(2.0)),
 }
 N_SEEDS = 50
+#: Tolerance of the equivalent-linearization iteration (change of X between iterations): 1e-6 rather
+#: than eqlin's 1e-10 halves the cost of the atlas; the discrepancies it measures are of order 1e-2.
+EL_TOL = 1e-6
 STATISTICS = ("mean", "sd", "p05", "p95")
 STATIONS = ("bow", "midship", "stern")
 ATLAS_FILE = "eqlin_atlas.nc"
@@ -78,13 +81,14 @@ DOFS = ("heave", "pitch")
 # one point of one seed
 # ---------------------------------------------------------------------------------------------
 
-def el_solve(problem: scenarios.Problem, rule: str) -> eqlin.EqlinResult:
-    """Equivalent linearization of ``problem`` with one of :data:`RULES`."""
+def el_solve(problem: scenarios.Problem, rule: str, tol: float = EL_TOL) -> eqlin.EqlinResult:
+    """Equivalent linearization of ``problem`` with one of :data:`RULES` (to ``tol``, :data:`EL_TOL`)."""
     if rule not in RULES:
         raise ValueError(f"unknown equivalent-linearization rule {rule!r}; choose one of {', '.join(RULES)}")
     method, scale = RULES[rule]
     opts = {} if scale == 1.0 else {"linearization_scale": scale}
-    return eqlin.solve_model(problem.coefficients, problem.grid, problem.f_ext, problem.force, method=method, **opts)
+    return eqlin.solve_model(problem.coefficients, problem.grid, problem.f_ext, problem.force, method=method,
+                             tol=tol, **opts)
 
 
 def rms_error(X_nfd: np.ndarray, X_el: np.ndarray) -> np.ndarray:
@@ -288,14 +292,14 @@ def summarise(raw: xr.Dataset, *, seconds: float = float("nan"), n_time=512, tol
         "nfd_method": f"{nfd.DEFAULT_METHOD}, falling back to "
                       f"{', '.join(m for m in scenarios.FALLBACK_METHODS if m != nfd.DEFAULT_METHOD)} "
                       "(scenarios.solve_nfd)",
-        "nfd_tol": tol, "n_time": n_time,
+        "nfd_tol": tol, "eqlin_tol": EL_TOL, "n_time": n_time,
         "rules": "; ".join(f"{r}: eqlin method {m}, linearization_scale {s:.6g}" for r, (m, s) in RULES.items()),
         "emergence": "top of the lower hull (z = -axis_depth + radius) at the ends of its parallel body and "
                      "mid-length against the incident-wave surface, NFD motion; a local function of "
                      "swathlib.atlas (see emergence_fractions)",
         "report_points": "H1/3 = 4.57 m at 0 kn (35 %) and 10 kn (11 %), one seed each, tabulated loads",
         "regeneration_seconds": round(float(seconds), 1), "scheduler": scheduler,
-        **io.provenance(axes=axes, rules={r: list(v) for r, v in RULES.items()}, n_time=n_time, tol=tol,
+        **io.provenance(axes=axes, rules={r: list(v) for r, v in RULES.items()}, n_time=n_time, tol=tol, eqlin_tol=EL_TOL,
                         excitation="hull", hydro_created_utc=_hydro_created()),
     }
     return ds

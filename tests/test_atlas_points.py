@@ -31,7 +31,8 @@ def test_point_equals_direct_calls(ds, h13, speed, seed):
     G = nfd.tangent_linearization(p.grid.omega, p.force, np.einsum("nij,nj->ni", p.H, p.f_ext))
     assert float(ds.loop_gain_seed.sel(**at)) == pytest.approx(nfd.loop_gain(p.H, G), rel=1e-9)
     for rule, (method, scale) in RULES.items():
-        el = eqlin.solve_model(p.coefficients, p.grid, p.f_ext, p.force, method=method, linearization_scale=scale)
+        el = eqlin.solve_model(p.coefficients, p.grid, p.f_ext, p.force, method=method, linearization_scale=scale,
+                               tol=1e-6)
         direct = scenarios.eqlin_discrepancy(r.X, el.X, k)
         assert float(ds.discrepancy_seed.sel(el_rule=rule, **at)) == pytest.approx(direct, rel=1e-9)
         rms = np.sqrt(np.sum(np.abs(el.X[1:, 0] - r.X[1:, 0]) ** 2) / np.sum(np.abs(r.X[1:, 0]) ** 2))
