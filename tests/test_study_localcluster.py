@@ -8,7 +8,7 @@ from swathlib import atlas, study
 
 distributed = pytest.importorskip("dask.distributed")
 
-COORDS = {"h13": [2.0, 7.0], "speed_knots": [0.0, 10.0], "seed": [1, 2]}
+COORDS = {"h13": [2.0, 7.0], "speed_knots": [0.0, 20.0], "seed": [1, 2]}
 
 
 @pytest.fixture(scope="module")

@@ -94,7 +94,8 @@ def atlas_context(ds):
                                      "{:.1f}", "Blues")):
         im = ax.pcolormesh(h, s, v, shading="nearest", cmap=cmap)
         for (i, j), x in np.ndenumerate(v):
-            ax.text(h[j], s[i], fmt.format(x), ha="center", va="center", fontsize=7)
+            dark = im.norm(x) < 0.45 if cmap == "viridis" else im.norm(x) > 0.55
+            ax.text(h[j], s[i], fmt.format(x), ha="center", va="center", fontsize=7, color="w" if dark else "k")
         fig.colorbar(im, ax=ax, label=label, location="bottom")
         ax.set(xlabel="H1/3 (m)", xticks=h, yticks=s)
         ax.set_xticklabels([f"{x:g}" for x in h], fontsize=8)
