@@ -9,7 +9,7 @@
   (SHA-256 of the arrays, recorded before the rebuild at commit c525237).
 - At every speed, physics that holds without a table: long waves lift the craft hydrostatically
   (heave force -> rho g A_WP = C33 in phase with the wave, within 25 % at the longest solved wave),
-  and the loads change smoothly with speed at a fixed encounter frequency.
+  and the loads change smoothly with speed at a fixed wavelength.
 """
 import hashlib
 import os
@@ -69,15 +69,24 @@ def test_long_waves_lift_the_craft_hydrostatically(ds, speed):
     assert abs(np.angle(f)) < 0.2
 
 
-def test_smooth_in_speed(ds):
-    """At fixed encounter frequency (the seaways' band, 0.3-1.7 rad/s) the load at a middle speed
-    lies within 30 % of the peak of the mean of its neighbours: no speed is an outlier of the solve."""
-    band = (ds.omega.values > 0.3) & (ds.omega.values < 1.7)
-    f = ds.excitation_force.transpose("speed_knots", "omega", "influenced_dof").values[:, band]
-    peak = np.abs(f).max(axis=(0, 1))
-    for i in range(1, f.shape[0] - 1):
-        mid = 0.5 * (f[i - 1] + f[i + 1])
-        assert np.all(np.abs(f[i] - mid).max(axis=0) < 0.3 * peak)
+def test_smooth_in_speed_at_fixed_wavelength(ds):
+    """At a fixed *wave* frequency (a fixed wavelength against the hull, which sets the interference of
+    bow and stern loads) the magnitude at a middle speed lies within 20 % of the peak of the mean of its
+    neighbours, over 0.3-1.1 rad/s: no speed is an outlier of the solve (measured: at most 10.5 %, the
+    pitch moment at 15 kn). At a fixed *encounter* frequency no such test holds: the wavelength met there
+    changes with speed, and the zeros of the pitch moment move with it."""
+    w0 = np.linspace(0.3, 1.1, 41)
+    mags = []
+    for s in ds.speed_knots.values:
+        ww = ds.wave_omega.sel(speed_knots=s).values
+        f = np.abs(ds.excitation_force.sel(speed_knots=s).transpose("omega", "influenced_dof").values)
+        m = ds.solved_by_speed.sel(speed_knots=s).values
+        mags.append(np.stack([np.interp(w0, ww[m], f[m, j]) for j in range(2)], -1))
+    mags = np.array(mags)
+    peak = mags.max(axis=(0, 1))
+    for i in range(1, mags.shape[0] - 1):
+        mid = 0.5 * (mags[i - 1] + mags[i + 1])
+        assert np.all(np.abs(mags[i] - mid).max(axis=0) < 0.2 * peak), ds.speed_knots.values[i]
 
 
 def test_excitation_errors():
