@@ -47,4 +47,6 @@ def test_report_points_use_the_hull_not_the_tables():
         np.testing.assert_array_equal(p.H, q.H)
         assert not np.array_equal(p.f_ext, q.f_ext)
         rel = np.abs(np.abs(p.f_ext) - np.abs(q.f_ext)).max(axis=0) / np.abs(q.f_ext).max(axis=0)
-        assert np.all(rel < 0.15)          # within the fit's misfit (a few % rms, at most ~10 % at one wave)
+        # the fit's misfit is a few % rms of the peak; single waves miss by more (measured: 16 % of the largest
+        # wave's moment at 10 kn, 8 % of its force), so the bound is 20 %: a table/hull mix-up would be far off
+        assert np.all(rel < 0.20)
