@@ -410,7 +410,8 @@ def excitation_vs_report(ds=None) -> xr.Dataset:
     from . import hydro
 
     ds = ds if ds is not None else hydro.load()
-    sub = ds.excitation_force.sel(omega=slice(0, 1.8)).transpose("speed_knots", "omega", "influenced_dof")
+    sub = ds.excitation_force.sel(speed_knots=list(SPEEDS_KNOTS), omega=slice(0, 1.8)).transpose(
+        "speed_knots", "omega", "influenced_dof")      # the tabulated speeds only (the database holds more)
     comp = database_excitation_at_report(ds)
     n = max(len(report_excitation(s)[0]) for s in SPEEDS_KNOTS)
     pad = lambda a: np.concatenate([a, np.full((n - len(a),) + a.shape[1:], np.nan + 0j)])
