@@ -114,9 +114,11 @@ def emergence_fractions(problem: scenarios.Problem, X: np.ndarray) -> dict:
 
     The top of the hull at station x is at ``z_top + Z(t) - x theta(t)`` (heave up, pitch bow-down)
     against the elevation ``zeta(x, t)`` of the incident waves in the moving frame
-    (:func:`swathlib.seaway.elevation`); diffracted and radiated waves are neglected. A small local
-    function: the project's emergence function (branch ``eqlin``) had not landed when the atlas was
-    written.
+    (:func:`swathlib.seaway.elevation`); diffracted and radiated waves are neglected. The same check
+    as :func:`swathlib.scenarios.emergence` at its bow, midship and stern stations, kept here because
+    that function takes the speed of ``problem.scenario`` -- for a study point the speed of the table
+    whose frequencies it uses (10 kn at 5, 15 and 20 kn) -- while the waves met depend on the point's
+    own speed.
     """
     g = _geometry()
     x = spectral.to_time(np.asarray(X).T, problem.grid.n_time)
@@ -295,8 +297,8 @@ def summarise(raw: xr.Dataset, *, seconds: float = float("nan"), n_time=512, tol
         "nfd_tol": tol, "eqlin_tol": EL_TOL, "n_time": n_time,
         "rules": "; ".join(f"{r}: eqlin method {m}, linearization_scale {s:.6g}" for r, (m, s) in RULES.items()),
         "emergence": "top of the lower hull (z = -axis_depth + radius) at the ends of its parallel body and "
-                     "mid-length against the incident-wave surface, NFD motion; a local function of "
-                     "swathlib.atlas (see emergence_fractions)",
+                     "mid-length against the incident-wave surface, NFD motion, at the point's own speed "
+                     "(atlas.emergence_fractions; the stations of scenarios.emergence)",
         "report_points": "H1/3 = 4.57 m at 0 kn (35 %) and 10 kn (11 %), one seed each, tabulated loads",
         "regeneration_seconds": round(float(seconds), 1), "scheduler": scheduler,
         **io.provenance(axes=axes, rules={r: list(v) for r, v in RULES.items()}, n_time=n_time, tol=tol, eqlin_tol=EL_TOL,
