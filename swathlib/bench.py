@@ -225,5 +225,6 @@ def write_speedup_table(out=None, **options):
     tmp = out.with_name(f".{out.name}.tmp{os.getpid()}")
     tmp.write_text("\n".join(head) + "\n" + df.to_csv(index=False, float_format="%.6g"))
     os.replace(tmp, out)
+    io.update_manifest(out, only_listed=True)        # a shipped file regenerated on purpose keeps the manifest true
     print(df.to_string(index=False))
     return out
