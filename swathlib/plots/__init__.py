@@ -15,6 +15,8 @@ One module per group of chapters, every name re-exported here (``plots.fig4_heav
 - :mod:`.study`: chapter 12 (convergence map, ensembles, sweep scaling);
 - :mod:`.atlas`: chapter 12's atlas section (equivalent-linearization discrepancy maps);
 - :mod:`.discrepancy`: chapters 8-11 (hull emergence, the explanations of the EL discrepancy);
+- :mod:`.course`: the course chapters (the teaching NFD solver, the reference programs as equations, the
+  closed loop of chapter 6, the forward-speed pitch damping of chapter 4);
 - :mod:`._common`: what they share (DOF labels and units, saving a figure, flowchart blocks).
 """
 from __future__ import annotations
@@ -22,6 +24,8 @@ from __future__ import annotations
 from ._common import save_figure
 from .atlas import atlas_context, atlas_map, atlas_maps, excitation_by_speed
 from .controller import controller_response, fig2_controller_flowchart, tustin_step_response
+from .course import (closed_loop_response, describing_function, iterate_spectra, kernel_truncation,
+                     pitch_damping_at_speed, residual_histories)
 from .craft import (hull_mesh, hydro_coefficients, plot_excitation_vs_report, plot_radiation_fit,
                     plot_radiation_kernel, transfer_functions)
 from .discrepancy import eqlin_explanations, eqlin_heave_at_scale, eqlin_scale_curve, hull_emergence
@@ -47,4 +51,6 @@ __all__ = ["fig14_spectra", "save_figure", "readme_figure", "sine_wave_approxima
            "hull_mesh", "hydro_coefficients", "eqlin_discrepancy_spread", "convergence_map",
            "loop_gain_boundary", "ensemble_spectra", "ensemble_discrepancy", "ensemble_significant",
            "sweep_scaling", "plot_excitation_vs_report", "atlas_map", "atlas_maps", "atlas_context",
-           "excitation_by_speed", "hull_emergence", "eqlin_scale_curve", "eqlin_explanations", "eqlin_heave_at_scale"]
+           "excitation_by_speed", "hull_emergence", "eqlin_scale_curve", "eqlin_explanations", "eqlin_heave_at_scale",
+           "residual_histories", "iterate_spectra", "closed_loop_response", "describing_function",
+           "kernel_truncation", "pitch_damping_at_speed"]
