@@ -74,8 +74,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import forces, spectral
+from .forces import orbital_velocity_spectrum  # re-exported: eqlin.orbital_velocity_spectrum
 from .constants import RHO
-from .linear import Coefficients, receptance
+from .io import frequency_dataset
+from .linear import Coefficients, complex_response, receptance
 
 __all__ = ["QuadraticTerms", "solve_terms", "solve", "solve_model", "element_terms",
            "orbital_velocity_spectrum", "EqlinResult", "ControllerNotSupported", "METHODS"]
@@ -186,12 +188,12 @@ def solve_terms(omega, H, f_ext, terms: QuadraticTerms, *, method="describing_fu
         c[..., active, :] = c_a
         return X, c, hist
     eye = np.eye(H.shape[-1])
-    X = (H @ f_ext[..., None])[..., 0]
+    X = complex_response(H, f_ext)
     c = terms.coefficients(terms.velocity(omega, X), method)
     history = []
     for _ in range(int(max_iter)):
         G, F_w = terms.force_matrices(omega, c)
-        X_new = np.linalg.solve(eye - H @ G, (H @ (f_ext + F_w)[..., None]))[..., 0]
+        X_new = np.linalg.solve(eye - H @ G, complex_response(H, f_ext + F_w)[..., None])[..., 0]
         change = np.linalg.norm(X_new - X, axis=-2) / np.maximum(np.linalg.norm(X_new, axis=-2), 1e-300)
         history.append(float(change.max()))
         X = X_new
@@ -205,26 +207,6 @@ def solve_terms(omega, H, f_ext, terms: QuadraticTerms, *, method="describing_fu
 # ---------------------------------------------------------------------------------------------
 # the SWATH's elements as terms
 # ---------------------------------------------------------------------------------------------
-
-def orbital_velocity_spectrum(waves: forces.Waves, elements: forces.Elements, grid: spectral.FrequencyGrid):
-    """Wave orbital velocities at every element on the FFT bins, (u_x, u_z) each (n_bins, n_el) complex.
-
-    A head-sea component ``zeta = a sin(omega_e t + k x + gamma)`` has (report-notes, as in
-    :mod:`swathlib.forces`) ``zeta_Z' = a omega e^{kz} cos(omega_e t + k x + gamma)`` and
-    ``zeta_X' = -a omega e^{kz} sin(...)``: in numpy's convention the complex amplitudes at the bin
-    of omega_e are ``U_Z = a omega e^{kz} e^{i (k x + gamma)}`` and ``U_X = i U_Z``. Components on
-    one bin add up. Phases (..., n_waves) give (..., n_bins, n_el): a batch of seas.
-    """
-    phase = np.asarray(waves.phase, dtype=float)
-    batch = phase.shape[:-1]
-    k = grid.bin_index(waves.omega_e)
-    amp = (waves.amplitude * waves.omega)[:, None] * np.exp(waves.k[:, None] * elements.z[None, :])
-    amp = amp * np.exp(1j * (waves.k[:, None] * elements.x[None, :] + phase.reshape(-1, phase.shape[-1])[:, :, None]))
-    uz = np.zeros((amp.shape[0], grid.n_bins, len(elements)), complex)
-    np.add.at(uz, (slice(None), k), amp)
-    uz = uz.reshape(*batch, grid.n_bins, len(elements))
-    return 1j * uz, uz
-
 
 def element_terms(elements: forces.Elements, waves, speed: float, grid: spectral.FrequencyGrid, *,
                   method="describing_function", zero_speed_fins="drag", rho=RHO) -> QuadraticTerms:
@@ -293,9 +275,7 @@ class EqlinResult:
 
     def to_dataset(self, dof_names=None, dof_units=None):
         """The layout of :meth:`swathlib.nfd.NFDResult.to_dataset` (``residual(iteration)`` is the change of X)."""
-        from .timedomain import _frequency_dataset
-
-        ds = _frequency_dataset(self.omega, self.X, self.t, self.x, self.v, dof_names, dof_units)
+        ds = frequency_dataset(self.omega, self.X, self.t, self.x, self.v, dof_names=dof_names, dof_units=dof_units)
         ds = ds.assign_coords(iteration=("iteration", np.arange(1, self.iterations + 1),
                                          {"units": "1", "long_name": "equivalent-linearization iteration"}))
         ds["residual"] = ("iteration", self.residuals, {"units": "1", "long_name":
@@ -364,7 +344,7 @@ def solve(system, grid: spectral.FrequencyGrid, f_ext, elements: forces.Elements
         X, c, hist = solve_terms(grid.omega, H, f_ext, terms, method=method, tol=tol, max_iter=max_iter,
                                  relaxation=relaxation)
     else:
-        scaled = None if waves is None else forces.Waves(waves.amplitude * scale, waves.omega, waves.omega_e,
+        scaled = None if waves is None else forces.Waves(waves.amplitude * scale, waves.wave_omega, waves.omega_e,
                                                           waves.phase, waves.g)
         terms = element_terms(elements, scaled, speed, grid, method=method, zero_speed_fins=zero_speed_fins, rho=rho)
         _, c, hist = solve_terms(grid.omega, H, scale * f_ext, terms, method=method, tol=tol, max_iter=max_iter,
@@ -373,7 +353,7 @@ def solve(system, grid: spectral.FrequencyGrid, f_ext, elements: forces.Elements
         w = terms.w if waves is None else orbital_velocity_spectrum(waves, elements, grid)[1]
         printed = dataclasses.replace(terms, w=w)
         G, F_w = printed.force_matrices(grid.omega, c)
-        X = np.linalg.solve(np.eye(H.shape[-1]) - H @ G, H @ (f_ext + F_w)[..., None])[..., 0]
+        X = np.linalg.solve(np.eye(H.shape[-1]) - H @ G, complex_response(H, f_ext + F_w)[..., None])[..., 0]
     seconds = time.perf_counter() - start
     XT = np.swapaxes(X, -1, -2)
     x = spectral.to_time(XT, grid.n_time)
@@ -386,9 +366,6 @@ def solve_model(system, grid, f_ext, model: forces.ViscousForces, *, method="des
                 linearization_scale=1.0, **options) -> EqlinResult:
     """:func:`solve` with the elements, waves, speed, rho and controller of a ViscousForces model
     (and its treatment of the fins at zero speed); ``linearization_scale`` as in :func:`solve`."""
-    from .timedomain import _fins_removed
-
-    fins = "off" if model.speed == 0 and _fins_removed(model) else "drag"
     return solve(system, grid, f_ext, model.elements, model.waves, model.speed, method=method,
-                 controller=model.controller, rho=model.rho, zero_speed_fins=fins,
+                 controller=model.controller, rho=model.rho, zero_speed_fins=model.zero_speed_fins,
                  linearization_scale=linearization_scale, **options)

@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import logging
 import math
+import warnings
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -48,12 +49,12 @@ from swathlib.constants import G, KNOT, RHO
 
 __all__ = [
     "Elements", "Waves", "ViscousForces", "ElementForces",
-    "relative_velocity", "angle_of_attack", "hull_section_forces", "fin_forces",
+    "relative_velocity", "angle_of_attack", "orbital_velocity_spectrum", "hull_section_forces", "fin_forces",
     "small_angle_damping", "small_angle_stiffness", "small_angle_force_matrix",
     "equivalent_drag_damping",
 ]
 
-logger = logging.getLogger(__name__)
+LOG = logging.getLogger(__name__)
 
 _KINDS = ("hull", "fin")
 _ZERO_SPEED_FINS = ("drag", "off")
@@ -218,8 +219,9 @@ class Waves:
     ----------
     amplitude : (n_waves,) array
         Wave amplitude a_i, m.
-    omega : (n_waves,) array
-        Wave frequency omega_i, rad/s (sets the wave number and the orbital-velocity magnitude).
+    wave_omega : (n_waves,) array
+        Wave frequency omega_i in the earth frame, rad/s (sets the wave number and the orbital-velocity
+        magnitude); ``omega`` is a deprecated alias (swathlib's ``omega`` is the encounter frequency).
     omega_e : (n_waves,) array
         Encounter frequency, rad/s (sets the time dependence in the moving frame).
     phase : (..., n_waves) array
@@ -229,7 +231,7 @@ class Waves:
     """
 
     amplitude: np.ndarray
-    omega: np.ndarray
+    wave_omega: np.ndarray
     omega_e: np.ndarray
     phase: np.ndarray
     g: float = G
@@ -240,7 +242,7 @@ class Waves:
         n = a.shape
         if a.ndim != 1:
             raise ValueError("amplitude must be 1-D, one value per wave component")
-        for name in ("omega", "omega_e"):
+        for name in ("wave_omega", "omega_e"):
             arr = _finite(name, np.atleast_1d(getattr(self, name)), fix)
             if arr.shape != n:
                 raise ValueError(f"{name} has shape {arr.shape}, expected {n} like amplitude")
@@ -248,21 +250,31 @@ class Waves:
         phase = _finite("phase", np.atleast_1d(self.phase), fix)
         if phase.shape[-1:] != n:
             raise ValueError(f"phase has shape {phase.shape}: its last axis must have {n[0]} entries")
-        if np.any(a < 0) or np.any(self.omega <= 0) or np.any(self.omega_e < 0):
-            raise ValueError("amplitude must be >= 0, omega > 0 and omega_e >= 0")
+        if np.any(a < 0) or np.any(self.wave_omega <= 0) or np.any(self.omega_e < 0):
+            raise ValueError("amplitude must be >= 0, wave_omega > 0 and omega_e >= 0")
         object.__setattr__(self, "amplitude", _readonly(a))
         object.__setattr__(self, "phase", _readonly(phase))
 
     @property
     def k(self) -> np.ndarray:
         """Deep-water wave number k_i = omega_i^2 / g, 1/m."""
-        return self.omega ** 2 / self.g
+        return self.wave_omega ** 2 / self.g
+
+    @property
+    def omega(self) -> np.ndarray:
+        """Deprecated alias of :attr:`wave_omega` (kept for this release; ``omega`` in swathlib is the
+        encounter frequency of the FFT bins)."""
+        warnings.warn("forces.Waves.omega is the wave frequency: use Waves.wave_omega", DeprecationWarning,
+                      stacklevel=2)
+        return self.wave_omega
 
     @classmethod
     def head_seas(cls, amplitude, omega_e, speed: float, phase, g: float = G) -> "Waves":
         """Waves given at encounter frequencies in head seas, ``omega_e = omega + omega^2 U0 / g``.
 
         The wave frequency is the positive root of that relation, ``omega = omega_e`` at U0 = 0.
+        ``speed`` is U0 in m/s, as everywhere in this module; the conversion to the seaway's knots
+        here is the one place where the force laws meet :mod:`swathlib.seaway`'s ``speed_knots``.
         """
         omega_e = np.atleast_1d(np.asarray(omega_e, dtype=float))
         return cls(amplitude, seaway.wave_frequency(omega_e, speed / KNOT), omega_e, phase, g)
@@ -276,12 +288,34 @@ def _orbital_velocities(waves: Waves | None, x, z, t):
         zero = np.zeros((x.size, t.size))
         return zero, zero.copy()
     return seaway.orbital_velocity(t, waves.amplitude, waves.omega_e, waves.phase, x, np.atleast_1d(z),
-                                   omega=waves.omega)
+                                   wave_omega=waves.wave_omega)
 
 
 # --------------------------------------------------------------------------------------------------
 # The laws of one element
 # --------------------------------------------------------------------------------------------------
+
+def orbital_velocity_spectrum(waves: Waves, elements: Elements, grid):
+    """Wave orbital velocities at every element on the FFT bins, (u_x, u_z) each (..., n_bins, n_el) complex.
+
+    ``grid`` is a :class:`swathlib.spectral.FrequencyGrid`; the waves' encounter frequencies must be
+    bins of it. The time domain and equivalent linearization both take the waves from here.
+    A head-sea component ``zeta = a sin(omega_e t + k x + gamma)`` has (report-notes, as in
+    :mod:`swathlib.forces`) ``zeta_Z' = a omega e^{kz} cos(omega_e t + k x + gamma)`` and
+    ``zeta_X' = -a omega e^{kz} sin(...)``: in numpy's convention the complex amplitudes at the bin
+    of omega_e are ``U_Z = a omega e^{kz} e^{i (k x + gamma)}`` and ``U_X = i U_Z``. Components on
+    one bin add up. Phases (..., n_waves) give (..., n_bins, n_el): a batch of seas.
+    """
+    phase = np.asarray(waves.phase, dtype=float)
+    batch = phase.shape[:-1]
+    k = grid.bin_index(waves.omega_e)
+    amp = (waves.amplitude * waves.wave_omega)[:, None] * np.exp(waves.k[:, None] * elements.z[None, :])
+    amp = amp * np.exp(1j * (waves.k[:, None] * elements.x[None, :] + phase.reshape(-1, phase.shape[-1])[:, :, None]))
+    uz = np.zeros((amp.shape[0], grid.n_bins, len(elements)), complex)
+    np.add.at(uz, (slice(None), k), amp)
+    uz = uz.reshape(*batch, grid.n_bins, len(elements))
+    return 1j * uz, uz
+
 
 def relative_velocity(x, speed, z0_dot, theta, theta_dot, zeta_x_dot=0.0, zeta_z_dot=0.0):
     """Water velocity relative to an element, in the element's axes (eqs 18-19 reconstructed, 24-25).
@@ -455,13 +489,14 @@ class ViscousForces:
         Prescribed fin deflection on ``t``, rad, positive trailing edge up; row = ``fin_index``.
     controller : swathlib.controller.FinController, optional
         Runs the fin controller (Fig. 2) on the heave velocity of each evaluation, in its periodic
-        steady state over ``t``; the fins it drives get its fin angle. After a call,
-        ``fin_order`` and ``fin_angle`` hold the time series (rad), e.g. for Figure 12.
+        steady state over ``t``; the fins it drives get its fin angle. :meth:`fin_series` returns
+        the fin order and fin angle (rad) of a motion, e.g. for Figure 12; a call changes no state.
     zero_speed_fins : {'drag', 'off'}
         At U0 = 0 the fin lift (eq. 22) is off: the report states that "at zero speed, the fins are
         not force effectors", and eq. 22, a small-angle lift law, would otherwise act on a
         cross flow at alpha = +-90 degrees. ``'drag'`` (default) keeps the fins' cross-flow drag
         (eq. 23), which does not need forward speed; ``'off'`` removes the fins altogether.
+        Kept as the attribute ``zero_speed_fins``; :attr:`fins_removed` says whether it applies.
         The hull lift (eq. 16) is kept at every speed: at U0 = 0 its |V1| holds only the small
         orbital and motion terms, and sin(alpha)|cos(alpha)| goes to zero in pure cross flow.
     rho : float
@@ -489,14 +524,18 @@ class ViscousForces:
                              "speed (report); give no delta or controller at speed 0")
         self.delta = None if delta is None else _check_delta(delta, self.t.size)
         self.controller = controller
-        self.fin_order = self.fin_angle = None
-        self._setup_groups(zero_speed_fins)
+        self.zero_speed_fins = zero_speed_fins
+        self._setup_groups()
         self._wave_cache = self._element_waves(self.t)
 
-    def _setup_groups(self, zero_speed_fins: str):
+    @property
+    def fins_removed(self) -> bool:
+        """Whether the fins are left out altogether (zero speed with ``zero_speed_fins='off'``)."""
+        return self.speed == 0 and self.zero_speed_fins == "off"
+
+    def _setup_groups(self):
         el = self.elements
-        drop_fins = self.speed == 0 and zero_speed_fins == "off"
-        self._groups = (np.flatnonzero(~el.is_fin), np.flatnonzero(el.is_fin & (not drop_fins)))
+        self._groups = (np.flatnonzero(~el.is_fin), np.flatnonzero(el.is_fin & (not self.fins_removed)))
         q = 0.5 * self.rho * el.area
         k_lift, k_drag = q * el.lift_coefficient, q * el.drag_coefficient
         if self.speed == 0:
@@ -521,7 +560,7 @@ class ViscousForces:
     def _waves_at(self, t):
         if self._on_grid(t):
             return self._wave_cache
-        logger.debug("orbital velocities recomputed for %d samples off the model's grid", t.size)
+        LOG.debug("orbital velocities recomputed for %d samples off the model's grid", t.size)
         return self._element_waves(t)
 
     def _inputs(self, t, x, v):
@@ -551,8 +590,19 @@ class ViscousForces:
         if self.delta is not None:
             return self.delta[..., self._fin_rows, :]
         run = self.controller.periodic(v[..., 0, :], t)
-        self.fin_order, self.fin_angle = run.order, run.angle
         return self._driven * run.angle[..., None, :]
+
+    def fin_series(self, t, x, v):
+        """Fin order delta_ORD and fin angle delta (rad) over ``t`` for the motion (x, v) (Fig. 2).
+
+        The controller's periodic steady state on the heave velocity ``v[..., 0, :]``, as the force
+        call uses it; ``(None, None)`` without a controller. Changes nothing on the model.
+        """
+        if self.controller is None:
+            return None, None
+        t, x, v, _ = self._inputs(t, x, v)
+        run = self.controller.periodic(v[..., 0, :], t)
+        return run.order, run.angle
 
     def _group_forces(self, t, x, v, delta, combined: bool = False):
         """(lift, drag) of the hull sections and of the fins; with ``combined`` their sum L + D only
@@ -614,6 +664,21 @@ class ViscousForces:
             jx = jx + np.einsum("re,...ec->...rc", w, np.stack([zero, d_theta], -1))
             jv = jv + np.einsum("re,...ec->...rc", w, np.stack([d_z0dot, d_thdot], -1))
         return jx, jv
+
+    def angles_of_attack(self, t, x, v) -> np.ndarray:
+        """The flow's angle of attack at every element, (..., n_elements, nt), rad (eqs 21, 27 as used).
+
+        ``alpha = atan2(V_normal, -V_axial)`` (:func:`angle_of_attack`) on the relative velocities of
+        :func:`relative_velocity` (eqs 18-19 reconstructed, 24-25) with the waves' orbital velocities at
+        each element; before the fin deflection delta, and for every element (also fins removed at 0 kn).
+        Where on the lift and drag laws the craft works, e.g. for a figure.
+        """
+        t, x, v, scalar = self._inputs(t, x, v)
+        el = self.elements
+        ux, uz = _orbital_velocities(self.waves, el.x, el.z, t)
+        va, vn = relative_velocity(el.x[:, None], self.speed, v[..., 0:1, :], x[..., 1:2, :], v[..., 1:2, :], ux, uz)
+        alpha = angle_of_attack(va, vn)
+        return alpha[..., 0] if scalar else alpha
 
     def breakdown(self, t, x, v, *, delta=None) -> ElementForces:
         """Vertical lift and drag on every element, (..., n_elements, nt), N, up +.

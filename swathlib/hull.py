@@ -32,11 +32,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from .constants import G, RHO
+from .io import CAPYTAINE_DOFS
 
-os.environ.setdefault("CAPYTAINE_CACHE_DIR", os.path.join(os.path.dirname(os.path.dirname(
+#: Capytaine's cache folder, set here once for every module that runs Capytaine (hull, fitting, hydro
+#: all import this module first); an outer CAPYTAINE_CACHE_DIR (the Makefile's) wins.
+CAPYTAINE_CACHE_DIR = os.environ.setdefault("CAPYTAINE_CACHE_DIR", os.path.join(os.path.dirname(os.path.dirname(
     os.path.abspath(__file__))), ".cache", "capytaine"))
 
-__all__ = ["Geometry", "GeometryError", "radius", "strut_half_thickness", "lcb_shift", "hydrostatics",
+__all__ = ["CAPYTAINE_CACHE_DIR", "Geometry", "GeometryError", "radius", "strut_half_thickness", "lcb_shift", "hydrostatics",
            "section_integrals", "sections", "mesh", "lid_mesh", "body", "mesh_check"]
 
 LOG = logging.getLogger(__name__)
@@ -398,7 +401,7 @@ def body(g: Geometry, panel_size: float = 1.0, *, symmetric: bool = True, lid: b
     import capytaine as cpt
 
     m = mesh(g, panel_size, symmetric=symmetric, topo=topo)
-    dofs = cpt.rigid_body_dofs(only=["Heave", "Pitch"], rotation_center=(0.0, 0.0, 0.0))
+    dofs = cpt.rigid_body_dofs(only=list(CAPYTAINE_DOFS), rotation_center=(0.0, 0.0, 0.0))
     hs = hydrostatics(g, rho=rho)
     return cpt.FloatingBody(mesh=m, dofs=dofs, lid_mesh=lid_mesh(g, panel_size, symmetric=symmetric) if lid else None,
                             center_of_mass=(0.0, 0.0, 0.0), mass=rho * hs["volume"], name="swath6a")

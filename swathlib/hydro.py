@@ -36,6 +36,10 @@ frequency of its FFT grid; the report took them from Lee's strip-theory programm
   the same Capytaine run as the radiation problems of that speed. At 0 and 10 kn it reproduces
   Appendix A within the fit's misfit (tests/test_consistency_with_report_tables.py); at 5, 15 and
   20 kn it is the hull's own prediction (no table to check it against).
+- ``inertia_matrix`` and ``hydrostatic_stiffness`` are copies of the craft file's mass properties and
+  restoring coefficients at build time, kept for Capytaine's layout; the solves take both from the craft
+  file (:func:`swathlib.craft.inertia_matrix`, :func:`swathlib.craft.hydrostatic_stiffness`), the one
+  source, and only A, B and the excitation from here.
 - Excitation convention: ``excitation_force`` is the complex amplitude F per metre of wave amplitude
   such that the load is Re(F exp(+i omega_e t)) for the wave elevation Re(exp(+i omega_e t)) =
   cos(omega_e t) at the origin; equivalently |F| sin(omega_e t + arg F) for the wave sin(omega_e t), so
@@ -45,7 +49,6 @@ frequency of its FFT grid; the report took them from Lee's strip-theory programm
 from __future__ import annotations
 
 import logging
-import os
 import time
 from contextlib import contextmanager
 from pathlib import Path
@@ -53,10 +56,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import __version__, craft as craft_mod, hull, io, seaway
+from . import craft as craft_mod, hull, io, seaway   # hull sets Capytaine's cache folder
 from .constants import G, KNOT, RHO
-
-os.environ.setdefault("CAPYTAINE_CACHE_DIR", str(Path(__file__).resolve().parent.parent / ".cache" / "capytaine"))
 
 __all__ = ["load", "build_database", "compute", "HYDRO_PATH", "PANEL_SIZE", "COARSE_PANEL_SIZE", "D_OMEGA",
            "N_TIME", "SPEEDS", "DOFS", "stf_speed_corrections", "at_speed", "excitation", "speed_sweep", "solves_of", "haskind_excitation", "natural_frequencies",
@@ -68,7 +69,7 @@ HYDRO_PATH = Path(__file__).resolve().parent.parent / "data" / "swath6a_hydro.nc
 D_OMEGA = 0.0425          #: bin spacing of the scenarios' FFT grid, rad/s
 N_TIME = 512              #: samples per period of that grid (bins 0 .. 256)
 SPEEDS = (0.0, 5.0, 10.0, 15.0, 20.0)   #: knots (0 and 10: Appendix A's tables)
-DOFS = ("Heave", "Pitch")
+DOFS = io.CAPYTAINE_DOFS   #: Capytaine's labels ("Heave", "Pitch"), see swathlib.io
 PANEL_SIZE = 1.4          #: m, the database mesh (about 1,900 panels)
 COARSE_PANEL_SIZE = 2.5   #: m, the --coarse mesh (about 600 panels)
 COARSE_STRIDE = 4         #: --coarse solves every 4th bin and interpolates between them
@@ -309,8 +310,8 @@ def to_dataset(r: dict, craft, g: hull.Geometry, *, panel_size: float, stride: i
     dof, sp, om = list(DOFS), list(SPEEDS), r["omega"]
     d4 = ("speed_knots", "omega", "influenced_dof", "radiating_dof")
     var = lambda dims, v, long_name, units: (dims, v, {"long_name": long_name, "units": units})
-    c = _stiffness(craft)
-    m = np.diag([craft["mass"], craft["pitch_inertia"]])
+    c = craft_mod.hydrostatic_stiffness(craft)
+    m = craft_mod.inertia_matrix(craft)
     ds = xr.Dataset(
         {
             "added_mass": var(d4, r["A_stf"], "added mass A_ij (report eqs 1-2)", _UNITS["added_mass"]),
@@ -349,11 +350,6 @@ def to_dataset(r: dict, craft, g: hull.Geometry, *, panel_size: float, stride: i
     return ds
 
 
-def _stiffness(craft) -> np.ndarray:
-    c35 = craft["hydrostatics.c35"]
-    return np.array([[craft["hydrostatics.c33"], c35], [c35, craft["hydrostatics.c55"]]])
-
-
 def _attrs(r: dict, g: hull.Geometry, *, panel_size: float, stride: int, seconds: float) -> dict:
     return {
         "title": "SWATH 6A (reconstructed) hydrodynamic database, heave and pitch, head seas",
@@ -380,9 +376,9 @@ def _attrs(r: dict, g: hull.Geometry, *, panel_size: float, stride: int, seconds
         "frequency_stride_by_speed": repr({s: (stride if stride > 1 else SPEED_STRIDE.get(s, 1)) for s in SPEEDS}),
         "geometry": repr(g.as_dict()), "irregular_frequencies": "no lid: the first irregular frequency of the thin "
                                                                   "struts lies above omega_solved_max",
-        "build_seconds": round(seconds, 1), "swathlib_version": __version__, "git_commit": io.git_commit(),
-        "created_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        "build_seconds": round(seconds, 1),
         "capytaine_version": _capytaine_version(), "source": "swathlib.hydro.build_database",
+        **io.provenance(geometry=g.as_dict(), panel_size_m=panel_size, frequency_stride=stride),
     }
 
 
@@ -415,7 +411,8 @@ def build_database(out: Path | str | None = None, coarse: bool = False, progress
             raise ValueError(f"{reuse}: another craft, mesh or frequency stride; rebuild without reuse")
         known = {**solves_of(base), **known}
     t0 = time.time()
-    r = compute(g, panel_size=panel, stride=stride, progress=progress, c=_stiffness(craft), known=known)
+    r = compute(g, panel_size=panel, stride=stride, progress=progress, c=craft_mod.hydrostatic_stiffness(craft),
+                known=known)
     ds = to_dataset(r, craft, g, panel_size=panel, stride=stride, seconds=time.time() - t0)
     return io.write(ds, out)
 

@@ -1,10 +1,53 @@
-"""Result datasets on disk: names, units, provenance, complex values, atomic netCDF writes.
+"""Result datasets on disk: names, units, provenance, complex values, atomic writes.
 
 One table (:data:`VARIABLES`) gives the CF-style ``long_name`` and ``units`` of every variable a
 reader or a file sees; :func:`annotate` applies it. Complex variables are split into a trailing
 ``complex`` dimension with labels ``re``/``im`` (as Capytaine does), so that plain
-``xarray.open_dataset`` reads every file; :func:`read` puts them back together. :func:`write`
-writes to a temporary file beside the target and renames it, so no half-written file is ever left.
+``xarray.open_dataset`` reads every file; :func:`read` puts them back together. :func:`atomic_write`
+writes to a temporary file beside the target and renames it, so no half-written file is ever left;
+:func:`write` (netCDF), the craft file, the fit and the figures all go through it; a failure (disk
+full, read-only, a signal) raises :class:`WriteError` with nothing left behind. Shipped data files
+are checked against :data:`MANIFEST_PATH` at :func:`read`.
+:func:`frequency_dataset` is the one layout of a frequency-domain result (NFD, time domain,
+equivalent linearization, linear response).
+
+One name per quantity
+---------------------
+In code, arguments and datasets (SI units; the names of ``shared/contract.md`` kept):
+
+==========================================  ==============  ========  =========================================
+quantity                                    name            unit      where
+==========================================  ==============  ========  =========================================
+encounter frequency of the FFT bins         ``omega``       rad/s     dataset coordinate, ``nfd.solve``,
+(the frequencies the craft moves at)                                  ``FrequencyGrid.omega``, ``Coefficients``,
+                                                                      the hydrodynamic database (Capytaine's)
+encounter frequency of a wave component     ``omega_e``     rad/s     Appendix A tables, :mod:`seaway`,
+(a subset of the bins)                                                ``forces.Waves.omega_e``
+wave frequency in the earth frame           ``wave_omega``  rad/s     ``forces.Waves.wave_omega``, the database's
+                                                                      ``wave_omega``, ``seaway.orbital_velocity``;
+                                                                      the spectrum ``seaway.pierson_moskowitz(omega,
+                                                                      h13)`` keeps the contract's ``omega``
+forward speed, as given and as coordinate   ``speed_knots`` kn        scenarios, studies, hydro, seaway, datasets
+forward speed U0 in the force laws          ``speed``       m/s       :mod:`forces` (``ViscousForces.speed``,
+                                                                      ``relative_velocity``), ``eqlin.solve``;
+                                                                      ``forces.Waves.head_seas`` is the one
+                                                                      place that converts it to knots
+significant wave height H1/3                ``h13``         m
+sine-wave amplitude a_i                     ``amplitude``   m         ``wave_amplitude(omega)`` in datasets
+random phase gamma_i                        ``phase``       rad       ``wave_phase(omega)`` in datasets
+degrees of freedom                          ``dof``                   results :data:`DOFS` ``heave``, ``pitch``;
+                                                                      the database :data:`CAPYTAINE_DOFS`
+                                                                      ``Heave``, ``Pitch`` (Capytaine's)
+complex amplitudes of motion / loads        ``X`` / ``f_ext`` m, rad  / N, N m; receptance ``H``, X = H F
+heave Z0 (up +), pitch theta (bow-down +)   ``x[0]``, ``x[1]`` m, rad  ``motion(dof, time)`` in datasets
+time                                        ``t``, ``time`` s         one period of the grid
+fin order, fin angle                        ``fin_order``,  rad       trailing edge up positive
+                                            ``fin_angle``
+==========================================  ==============  ========  =========================================
+
+The database's ``Heave``/``Pitch`` and the results' ``heave``/``pitch`` are the same degrees of
+freedom in the same order: :data:`CAPYTAINE_DOFS` and :data:`DOFS` here are the one translation
+point (``linear.Coefficients.from_hydro`` selects the first, results are labelled with the second).
 """
 from __future__ import annotations
 
@@ -25,9 +68,16 @@ import numpy as np
 import xarray as xr
 
 from . import __version__
+from .spectral import relative_phase
 
-__all__ = ["VARIABLES", "annotate", "provenance", "write", "read", "git_commit", "DataFileError", "WriteError",
-           "DATA_DIR", "MANIFEST_PATH", "sha256", "check_manifest", "update_manifest", "differences"]
+__all__ = ["VARIABLES", "DOFS", "CAPYTAINE_DOFS", "annotate", "provenance", "write", "read", "git_commit",
+           "atomic_write", "frequency_dataset", "DataFileError", "WriteError", "DATA_DIR", "MANIFEST_PATH", "sha256",
+           "check_manifest", "update_manifest", "differences"]
+
+#: The degrees of freedom of every result dataset, in the order of the last axis of X.
+DOFS = ("heave", "pitch")
+#: The same degrees of freedom in the hydrodynamic database (Capytaine's labels).
+CAPYTAINE_DOFS = ("Heave", "Pitch")
 
 #: The shipped data files (the same folder as :data:`swathlib.report.DATA_DIR`).
 DATA_DIR = Path(__file__).resolve().parent.parent / "data"
@@ -45,7 +95,8 @@ class WriteError(OSError):
 #: long_name and units of every variable and coordinate that swathlib writes.
 VARIABLES: dict[str, tuple[str, str]] = {
     "omega": ("encounter frequency", "rad/s"),
-    "omega_e": ("encounter frequency", "rad/s"),
+    "omega_e": ("encounter frequency of the wave component", "rad/s"),
+    "wave_omega": ("wave frequency (earth frame)", "rad/s"),
     "time": ("time over one period", "s"),
     "dof": ("degree of freedom", ""),
     "simulation": ("simulation program", ""),
@@ -145,19 +196,15 @@ def _merge_complex(ds: xr.Dataset) -> xr.Dataset:
     return out.drop_vars("complex")
 
 
-def write(ds: xr.Dataset, path, *, manifest: bool | None = None) -> Path:
-    """Write ``ds`` to netCDF at ``path`` atomically (a temporary file, then a rename).
+def atomic_write(path, content) -> Path:
+    """Write a file atomically: into a temporary file beside ``path``, then rename it over ``path``.
 
-    Complex variables are stored split into the ``complex`` dimension; attributes that netCDF
-    cannot hold (booleans, None) are converted to strings or integers.
-
-    A failure (disk full, read-only file system, a folder in the way) raises :class:`WriteError`
-    with the temporary file removed and any previous file intact; so do SIGINT and SIGTERM during
-    the write (the signal is then passed on: KeyboardInterrupt, or death by SIGTERM).
-    ``manifest``: whether to record the new file's sha256 in :data:`MANIFEST_PATH` (a shipped data
-    file regenerated on purpose, :func:`update_manifest`); by default, for every file under data/ except
-    variants (names with ``+``, written by ``run --set``), so that regenerating a shipped file, or
-    writing a new one, keeps the manifest true.
+    ``content``: the text (str) or bytes of the file, or a function of no argument that returns them
+    (called inside the guarded block, e.g. the netCDF encoder). The file is readable by all (0644) and
+    synced to disk before the rename. A failure (disk full, read-only file system, a folder in the
+    way) raises :class:`WriteError` with the temporary file removed and any previous file intact; so
+    do SIGINT and SIGTERM during the write (the signal is then passed on: KeyboardInterrupt, or death
+    by SIGTERM). The one atomic writer of swathlib: result files, the craft file, the fit, figures.
     """
     path = Path(path)
     try:
@@ -168,12 +215,12 @@ def write(ds: xr.Dataset, path, *, manifest: bool | None = None) -> Path:
         raise WriteError(f"{path}: cannot create its folder ({why})") from None
     if path.is_dir():
         raise WriteError(f"{path} is a folder: give a file name, or remove the folder")
-    ds = _split_complex(annotate(ds))
-    ds.attrs = {k: _attr(v) for k, v in ds.attrs.items()}
     tmp = None
     try:
         with _signals_raise():
-            data = _netcdf_bytes(ds)
+            data = content() if callable(content) else content
+            if isinstance(data, str):
+                data = data.encode()
             fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
             with os.fdopen(fd, "wb") as fh:
                 fh.write(data)
@@ -192,6 +239,23 @@ def write(ds: xr.Dataset, path, *, manifest: bool | None = None) -> Path:
             raise WriteError(f"{path}: could not be written ({_os_reason(exc)}); nothing was left behind"
                              f"{' and the previous file is intact' if path.exists() else ''}") from None
         raise
+    return path
+
+
+def write(ds: xr.Dataset, path, *, manifest: bool | None = None) -> Path:
+    """Write ``ds`` to netCDF at ``path`` atomically (:func:`atomic_write`, with its :class:`WriteError`).
+
+    Complex variables are stored split into the ``complex`` dimension; attributes that netCDF
+    cannot hold (booleans, None) are converted to strings or integers.
+    ``manifest``: whether to record the new file's sha256 in :data:`MANIFEST_PATH` (a shipped data
+    file regenerated on purpose, :func:`update_manifest`); by default, for every file under data/ except
+    variants (names with ``+``, written by ``run --set``), so that regenerating a shipped file, or
+    writing a new one, keeps the manifest true.
+    """
+    path = Path(path)
+    ds = _split_complex(annotate(ds))
+    ds.attrs = {k: _attr(v) for k, v in ds.attrs.items()}
+    atomic_write(path, lambda: _netcdf_bytes(ds))
     if manifest or (manifest is None and _manifest_key(path) is not None and "+" not in path.name):
         update_manifest(path)
     return path
@@ -447,16 +511,53 @@ def _update_manifest(paths, only_listed: bool) -> Path:
              "# Regenerate a file with its command (README), which updates its line; by hand:",
              "# python -m swathlib.io manifest data/FILE.  Check all: cd data && sha256sum -c MANIFEST.sha256"]
     lines += [f"{digest}  {key}" for key, digest in sorted(entries.items())]
-    fd, tmp = tempfile.mkstemp(prefix=".MANIFEST.", suffix=".tmp", dir=MANIFEST_PATH.parent)
-    try:
-        with os.fdopen(fd, "w") as fh:
-            fh.write("\n".join(lines) + "\n")
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, MANIFEST_PATH)
-    except BaseException:
-        _unlink(tmp)
-        raise
-    return MANIFEST_PATH
+    return atomic_write(MANIFEST_PATH, "\n".join(lines) + "\n")
+
+
+def frequency_dataset(omega, X, t, x, v=None, *, dof_names=None, dof_units=None, batch_dims=None,
+                      wave=None) -> xr.Dataset:
+    """The one layout of a frequency-domain result: NFD, time domain, equivalent linearization, linear.
+
+    Parameters
+    ----------
+    omega : (n,) bins, rad/s.  X : (..., n, d) complex amplitudes, x(t) = Re sum X exp(i omega t).
+    t : (nt,) s.  x, v : (..., d, nt) displacement and velocity over one period (v optional).
+    dof_names : default ``dof0, dof1, ...``;  dof_units : one string per DOF, for the ``units``.
+    batch_dims : names of the leading batch axes of X (default ``batch0, ...``).
+    wave : (n,) complex wave amplitudes; when given the phase is relative to the wave component at
+        each bin (NaN where there is none) and ``wave_amplitude(omega)`` is added.
+
+    Returns ``amplitude`` and ``phase`` (..., dof, omega), ``motion`` and ``velocity`` (..., dof, time),
+    coordinates ``omega``, ``dof``, ``time``.
+    """
+    X = np.asarray(X)
+    d, nb = X.shape[-1], X.ndim - 2
+    names = [f"dof{j}" for j in range(d)] if dof_names is None else list(dof_names)
+    batch = [f"batch{j}" for j in range(nb)] if batch_dims is None else list(batch_dims)
+    if len(names) != d or len(batch) != nb:
+        raise ValueError(f"need {d} dof_names and {nb} batch_dims, got {len(names)} and {len(batch)}")
+    u = "SI unit of each dof" if dof_units is None else ", ".join(f"{n}: {s}" for n, s in zip(names, dof_units))
+    XT = np.swapaxes(X, -1, -2)
+    fdims, tdims = (*batch, "dof", "omega"), (*batch, "dof", "time")
+    if wave is None:
+        phase = (fdims, np.angle(XT), {"units": "rad", "long_name":
+                 "phase of X, x(t) = Re sum |X| exp(i (omega t + phase))"})
+    else:
+        phase = (fdims, relative_phase(X, wave), dict(zip(("long_name", "units"), VARIABLES["phase"])))
+    data = {
+        "amplitude": (fdims, np.abs(XT), {"units": u, "long_name": "amplitude |X| of each bin"}),
+        "phase": phase,
+        "motion": (tdims, x, {"units": u, "long_name": "displacement over one period"}),
+    }
+    if v is not None:
+        data["velocity"] = (tdims, v, {"units": f"({u}) per second", "long_name": "velocity over one period"})
+    if wave is not None:
+        data["wave_amplitude"] = ("omega", np.abs(np.asarray(wave)),
+                                  dict(zip(("long_name", "units"), VARIABLES["wave_amplitude"])))
+    coords = {"omega": ("omega", omega, {"units": "rad/s", "long_name": "frequency bin"}),
+              "dof": ("dof", names, {"long_name": "degree of freedom"}),
+              "time": ("time", t, {"units": "s", "long_name": "time over one period"})}
+    return xr.Dataset(data, coords=coords)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -17,6 +17,7 @@ One module per group of chapters, every name re-exported here (``plots.fig4_heav
 - :mod:`.discrepancy`: chapters 8-11 (hull emergence, the explanations of the EL discrepancy);
 - :mod:`.course`: the course chapters (the teaching NFD solver, the reference programs as equations, the
   closed loop of chapter 6, the forward-speed pitch damping of chapter 4);
+- :mod:`.explore`: chapters 8-10's sliders (the three programs over one parameter, fins and heave over the gain);
 - :mod:`._common`: what they share (DOF labels and units, saving a figure, flowchart blocks).
 """
 from __future__ import annotations
@@ -29,6 +30,7 @@ from .course import (closed_loop_response, describing_function, iterate_spectra,
 from .craft import (hull_mesh, hydro_coefficients, plot_excitation_vs_report, plot_radiation_fit,
                     plot_radiation_kernel, transfer_functions)
 from .discrepancy import eqlin_explanations, eqlin_heave_at_scale, eqlin_scale_curve, hull_emergence
+from .explore import ControllerSweep, ProgramSweep, controller_sweep, program_sweep
 from .forces import (angle_of_attack_printed_vs_used, damping_comparison, fig1_velocity_vectors, force_along_hull,
                      lift_drag_laws)
 from .nfd import convergence_histories, fig3_nfd_flowchart, loop_gain_by_frequency, nfd_spectrum
@@ -53,4 +55,5 @@ __all__ = ["fig14_spectra", "save_figure", "readme_figure", "sine_wave_approxima
            "sweep_scaling", "plot_excitation_vs_report", "atlas_map", "atlas_maps", "atlas_context",
            "excitation_by_speed", "hull_emergence", "eqlin_scale_curve", "eqlin_explanations", "eqlin_heave_at_scale",
            "residual_histories", "iterate_spectra", "closed_loop_response", "describing_function",
-           "kernel_truncation", "pitch_damping_at_speed"]
+           "kernel_truncation", "pitch_damping_at_speed",
+           "ProgramSweep", "program_sweep", "ControllerSweep", "controller_sweep"]
