@@ -1,6 +1,7 @@
 """study.build_point against its documented behaviour (kept small: the excitation source is being changed).
 
-* at 10 kn, open loop, the report's sea: the problem is scenario 1's, so the NFD answer is scenario 1's;
+* at 10 kn, open loop, the report's sea: the problem is scenario 1's but for the hull's own loads (F_EXT), so the
+  NFD significant heave is within 10 % of scenario 1's;
 * at 5 kn the excitation is not the 0 kn table's (neither its frequencies with its loads, nor its loads):
   reading the 0 kn table below 10 kn drops the NFD heave at 5 kn by 30 % and went unseen;
 * the NFD heave at 5 kn at the heave resonance lies within the span of 0 and 10 kn widened by 30 %: a sanity
@@ -24,13 +25,20 @@ def scenario1():
     return p, scenarios.solve_nfd(p)
 
 
-def test_at_10_kn_it_is_scenario_1(scenario1):
+def test_at_10_kn_it_is_scenario_1_with_the_hulls_loads(scenario1):
+    """At 10 kn the point is scenario 1's problem (grid, H, waves) but for F_EXT, the hull's own loads
+    (study.EXCITATION); those are within the fit's misfit of the tables, so the significant heave is close."""
     p1, r1 = scenario1
     p = study.build_point(10.0)
     np.testing.assert_allclose(p.grid.omega, p1.grid.omega)
-    np.testing.assert_allclose(p.f_ext, p1.f_ext, rtol=1e-12, atol=1e-9 * np.abs(p1.f_ext).max())
+    np.testing.assert_array_equal(p.H, p1.H)
+    np.testing.assert_array_equal(p.wave, p1.wave)
+    hull = scenarios.build("scenario1", loads=study.hull_excitation(10.0, p1.table.omega_e.values))
+    np.testing.assert_allclose(p.f_ext, hull.f_ext, rtol=1e-12, atol=1e-9 * np.abs(hull.f_ext).max())
     r = _solve(p)
-    np.testing.assert_allclose(np.abs(r.X), np.abs(r1.X), rtol=1e-6, atol=1e-6 * np.abs(r1.X).max())
+    a, a1 = study.significant_amplitude(r.X)[0], study.significant_amplitude(r1.X)[0]
+    print(f"significant heave at 10 kn: hull loads {a:.3f} m, tables {a1:.3f} m")
+    assert abs(a / a1 - 1) < 0.10
 
 
 def _load_per_amplitude(p):
