@@ -18,7 +18,7 @@ from swathlib import constants, craft, report
 from swathlib.controller import FinController
 
 DEG = np.pi / 180.0
-SEED = Path(__file__).resolve().parents[1].parent.parent / "shared" / "seed" / "000_69138cea1942fd2a.txt"
+SEED = Path(__file__).resolve().parents[1].parent / "shared" / "seed" / "000_69138cea1942fd2a.txt"
 
 # --- text under eqs 16-27, lines 202-253 -----------------------------------------------------------------------
 RHO = 1031.9                      # "the mass density of seawater (1031.9 Kg/m3)", line 202

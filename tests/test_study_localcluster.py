@@ -14,7 +14,7 @@ COORDS = {"h13": [2.0, 7.0], "speed_knots": [0.0, 20.0], "seed": [1, 2]}
 @pytest.fixture(scope="module")
 def client():
     # one BLAS thread per worker: two cores, two processes (the sweep's own rule for local processes)
-    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0",
                                        env={"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"})
     c = distributed.Client(cluster)
     yield c
