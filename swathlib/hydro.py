@@ -8,24 +8,34 @@ frequency of its FFT grid; the report took them from Lee's strip-theory programm
 ``data/swath6a.toml`` and writes ``data/swath6a_hydro.nc``; :func:`load` reads it back.
 
 - Grid: the encounter frequencies omega_e = k d_omega, k = 0 .. 256 (d_omega = 0.0425 rad/s,
-  n_time = 512: the scenarios' FFT grid, Nyquist 10.88 rad/s), speeds 0 and 10 kn, head seas.
+  n_time = 512: the scenarios' FFT grid, Nyquist 10.88 rad/s), speeds 0, 5, 10, 15 and 20 kn (0 and 10
+  are the speeds of Appendix A's tables), head seas.
 - Capytaine solves the bins up to ``omega_solved_max``, where the mesh still resolves the waves
   (encounter wavelength >= 8 panel radii, Capytaine's own rule). Above it, the tail:
   A(omega) = A_inf + (A(omega_c) - A_inf) (omega_c / omega)^2 with Capytaine's infinite-frequency
   added mass A_inf, and B(omega) = B(omega_c) (omega_c / omega)^4; the excitation is set to 0 there
   (the report's seaways end at 1.66 rad/s).
+- 5, 15 and 20 kn (no table to check) are solved at every second bin only (the odd bins, on which
+  every sine wave of both tables lies; ``solved_by_speed``) and interpolated between (PCHIP), to halve
+  the cost of the forward-speed solves: on the 10 kn solve that interpolation is within 1 % of the peak
+  load below 1.7 rad/s (the seaways' band), but up to 25 % of the peak pitch moment near 1.8 rad/s,
+  where the forward-speed solve is irregular and no seaway has waves.
 - omega = 0 (the mean): the zero-frequency limit A(0) of Capytaine at zero speed (rigid free surface),
   B(0) = 0, and the hydrostatic excitation [C33, C35] of a uniform rise of the water. The speed terms
   U/omega^2 and U^2/omega^2 of the forward-speed coefficients have no finite limit there and are not
   included in that bin.
-- 10 kn: ``added_mass`` / ``radiation_damping`` are the zero-speed 3-D coefficients at the encounter
+- Forward speed: ``added_mass`` / ``radiation_damping`` are the zero-speed 3-D coefficients at the encounter
   frequency with the strip-theory speed terms of Salvesen, Tuck and Faltinsen (1970), the approach of
   the report's ref. 1 (Lee). Capytaine's approximate forward-speed model (the m-terms of a uniform
   stream in the body condition, the Green function at the encounter frequency; problems take the wave
   frequency omega, converted from omega_e) is kept for comparison in ``*_capytaine_forward_speed``:
   for this hull its B55 turns negative at 10 kn (an anti-damped pitch, an artefact of neglecting the
-  steady-flow interaction), so it is not the default. ``excitation_force`` at 10 kn is Capytaine's
-  forward-speed diffraction plus Froude-Krylov, the model the geometry was fitted with.
+  steady-flow interaction), so it is not the default. ``excitation_force`` at every forward speed is
+  Capytaine's forward-speed diffraction plus Froude-Krylov (the loads of
+  :func:`swathlib.fitting.capytaine_excitation`, the model the geometry was fitted with), solved in
+  the same Capytaine run as the radiation problems of that speed. At 0 and 10 kn it reproduces
+  Appendix A within the fit's misfit (tests/test_consistency_with_report_tables.py); at 5, 15 and
+  20 kn it is the hull's own prediction (no table to check it against).
 - ``inertia_matrix`` and ``hydrostatic_stiffness`` are copies of the craft file's mass properties and
   restoring coefficients at build time, kept for Capytaine's layout; the solves take both from the craft
   file (:func:`swathlib.craft.inertia_matrix`, :func:`swathlib.craft.hydrostatic_stiffness`), the one
@@ -50,7 +60,7 @@ from . import craft as craft_mod, hull, io, seaway   # hull sets Capytaine's cac
 from .constants import G, KNOT, RHO
 
 __all__ = ["load", "build_database", "compute", "HYDRO_PATH", "PANEL_SIZE", "COARSE_PANEL_SIZE", "D_OMEGA",
-           "N_TIME", "SPEEDS", "DOFS", "stf_speed_corrections", "haskind_excitation", "natural_frequencies",
+           "N_TIME", "SPEEDS", "DOFS", "stf_speed_corrections", "at_speed", "excitation", "speed_sweep", "solves_of", "haskind_excitation", "natural_frequencies",
            "tail", "encounter_grid"]
 
 LOG = logging.getLogger(__name__)
@@ -58,11 +68,14 @@ LOG = logging.getLogger(__name__)
 HYDRO_PATH = Path(__file__).resolve().parent.parent / "data" / "swath6a_hydro.nc"
 D_OMEGA = 0.0425          #: bin spacing of the scenarios' FFT grid, rad/s
 N_TIME = 512              #: samples per period of that grid (bins 0 .. 256)
-SPEEDS = (0.0, 10.0)      #: knots
+SPEEDS = (0.0, 5.0, 10.0, 15.0, 20.0)   #: knots (0 and 10: Appendix A's tables)
 DOFS = io.CAPYTAINE_DOFS   #: Capytaine's labels ("Heave", "Pitch"), see swathlib.io
 PANEL_SIZE = 1.4          #: m, the database mesh (about 1,900 panels)
 COARSE_PANEL_SIZE = 2.5   #: m, the --coarse mesh (about 600 panels)
 COARSE_STRIDE = 4         #: --coarse solves every 4th bin and interpolates between them
+#: The full build solves the speeds beyond Appendix A's at every 2nd bin (the odd bins, where every
+#: sine wave of both tables lies) and interpolates between them; 0 and 10 kn at every bin.
+SPEED_STRIDE = {5.0: 2, 15.0: 2, 20.0: 2}
 _MIN_WAVELENGTH_PANELS = 8.0
 
 _UNITS = {"added_mass": "kg | kg m | kg m^2", "radiation_damping": "N s/m | N s | N m s/rad",
@@ -203,33 +216,43 @@ def _speed_sweep(solver, body, omega, bins, speed, progress, desc):
 
 
 def compute(g: hull.Geometry, *, panel_size: float = PANEL_SIZE, stride: int = 1, progress: bool = True,
-            c: np.ndarray | None = None) -> dict:
+            c: np.ndarray | None = None, known: dict | None = None) -> dict:
     """Solve the database of geometry ``g`` on the encounter grid (numpy arrays, Capytaine's signs).
 
     ``stride`` > 1 solves every stride-th bin (and the last) and interpolates between them (the
     --coarse variant). ``c``: the 2x2 hydrostatic stiffness for the omega = 0 excitation.
-    Returns a dict of arrays over (speed, omega, ...) and the solved bins.
+    ``known``: Capytaine solves already made for this geometry, mesh and grid ({speed: (A, B, F, H,
+    bins)} on the bins solved at that speed, and ``"limits"``: {0.0: A(0), inf: A(inf)}; see :func:`solves_of` and
+    :func:`speed_sweep`); those are not solved again, and the result is the same, bit for bit, as
+    solving them here. Returns a dict of arrays over (speed, omega, ...) and the solved bins.
     """
     import capytaine as cpt
 
+    known = dict(known or {})
     omega = encounter_grid()
     body = hull.body(g, panel_size)
     solver = cpt.BEMSolver()
     with _quiet_capytaine():
         bins = _solved_bins(body, omega, 0.0, stride)
         i_c = int(bins[-1])
-        lim = {w: _solve_bin(solver, body, w, 0.0, with_diffraction=False)["A"] for w in (0.0, np.inf)}
-        sweeps = {s: _speed_sweep(solver, body, omega, bins, s, progress, f"{s:g} kn, {len(bins)} bins")
-                  for s in SPEEDS}
-    out = {"omega": omega, "solved_bins": bins, "i_c": i_c, "A_zero": lim[0.0], "A_inf": lim[np.inf],
+        bins_of = {s: _speed_bins(body, omega, s, stride) for s in SPEEDS}
+        lim = known.pop("limits", None) or {w: _solve_bin(solver, body, w, 0.0, with_diffraction=False)["A"]
+                                             for w in (0.0, np.inf)}
+        for s in set(known) & set(SPEEDS):
+            if not np.array_equal(known[s][4], bins_of[s]):
+                raise ValueError(f"the known solves at {s:g} kn are on other bins: rebuild the database in full")
+        sweeps = {s: known[s] if s in known else
+                  (*_speed_sweep(solver, body, omega, bins_of[s], s, progress, f"{s:g} kn, {len(bins_of[s])} bins"),
+                   bins_of[s]) for s in SPEEDS}
+    out = {"omega": omega, "solved_bins": bins, "bins_of": bins_of, "i_c": i_c, "A_zero": lim[0.0], "A_inf": lim[np.inf],
            "nb_faces": int(body.mesh.nb_faces)}
     A0, B0 = sweeps[0.0][0], sweeps[0.0][1]
     for name, j in (("A", 0), ("B", 1), ("F", 2)):
-        out[name] = np.stack([_interp_bins(omega, bins, sweeps[s][j], i_c) for s in SPEEDS])
+        out[name] = np.stack([_interp_bins(omega, bins_of[s], sweeps[s][j], i_c) for s in SPEEDS])
     out["H"] = _interp_bins(omega, bins, sweeps[0.0][3], i_c)
-    a_stf, b_stf = stf_speed_corrections(A0, B0, omega[bins], SPEEDS[1])
-    out["A_stf"] = np.stack([out["A"][0], _interp_bins(omega, bins, a_stf, i_c)])
-    out["B_stf"] = np.stack([out["B"][0], _interp_bins(omega, bins, b_stf, i_c)])
+    stf = [stf_speed_corrections(A0, B0, omega[bins], s) for s in SPEEDS[1:]]
+    out["A_stf"] = np.stack([out["A"][0]] + [_interp_bins(omega, bins, a, i_c) for a, _ in stf])
+    out["B_stf"] = np.stack([out["B"][0]] + [_interp_bins(omega, bins, b, i_c) for _, b in stf])
     for s in range(len(SPEEDS)):
         for key in ("A", "A_stf"):
             out[key][s, 0] = lim[0.0]
@@ -239,6 +262,45 @@ def compute(g: hull.Geometry, *, panel_size: float = PANEL_SIZE, stride: int = 1
             out[key][s] = tail(omega, out[key][s], i_c, None)
         out["F"][s, 0] = c[:, 0] if c is not None else 0.0     # uniform rise of the water: [C33, C35]
     out["H"][0] = out["F"][0, 0]
+    return out
+
+
+def _speed_bins(body, omega, speed_knots: float, stride: int) -> np.ndarray:
+    """The bins solved at one speed: every ``stride``-th, or for the full build (stride 1) the
+    :data:`SPEED_STRIDE` of the speed (and always the last bin, where the tail starts)."""
+    return _solved_bins(body, omega, 0.0, stride if stride > 1 else SPEED_STRIDE.get(float(speed_knots), 1))
+
+
+def speed_sweep(speed_knots: float, *, coarse: bool = False, progress: bool = True,
+                craft_path: Path | str | None = None) -> dict:
+    """The Capytaine solves of one speed alone, for :func:`compute`'s ``known`` (speeds in parallel
+    processes): {speed: (A, B, F, H, bins)} on the bins solved at that speed, Capytaine's signs."""
+    import capytaine as cpt
+
+    g = craft_mod.geometry(craft_mod.load(craft_path))
+    panel, stride = (COARSE_PANEL_SIZE, COARSE_STRIDE) if coarse else (PANEL_SIZE, 1)
+    omega = encounter_grid()
+    body = hull.body(g, panel)
+    with _quiet_capytaine():
+        bins = _speed_bins(body, omega, speed_knots, stride)
+        sw = _speed_sweep(cpt.BEMSolver(), body, omega, bins, float(speed_knots), progress,
+                          f"{speed_knots:g} kn, {len(bins)} bins")
+    return {float(speed_knots): (*sw, bins)}
+
+
+def solves_of(ds: xr.Dataset) -> dict:
+    """The Capytaine solves a stored database holds (its solved bins, every speed), for :func:`compute`'s
+    ``known``: the rebuild of a database with more speeds then solves only the new ones."""
+    d4 = ("omega", "influenced_dof", "radiating_dof")
+    out = {"limits": {0.0: ds.added_mass_zero_frequency.values, np.inf: ds.added_mass_infinite_frequency.values}}
+    for s in ds.speed_knots.values:
+        bins = np.flatnonzero(ds.solved_by_speed.sel(speed_knots=s).values if "solved_by_speed" in ds
+                              else ds.solved.values)
+        a = ds.added_mass_capytaine_forward_speed.sel(speed_knots=s).transpose(*d4).values[bins]
+        b = ds.radiation_damping_capytaine_forward_speed.sel(speed_knots=s).transpose(*d4).values[bins]
+        f = np.conj(ds.excitation_force.sel(speed_knots=s).transpose("omega", "influenced_dof").values[bins])
+        h = np.conj(ds.excitation_force_haskind.transpose("omega", "influenced_dof").values[bins]) if s == 0 else None
+        out[float(s)] = (a, b, f, h, bins)
     return out
 
 
@@ -272,8 +334,11 @@ def to_dataset(r: dict, craft, g: hull.Geometry, *, panel_size: float, stride: i
                                              _UNITS["added_mass"]),
             "added_mass_infinite_frequency": var(("influenced_dof", "radiating_dof"), r["A_inf"], "A(inf)",
                                                  _UNITS["added_mass"]),
-            "solved": var("omega", np.isin(np.arange(len(om)), r["solved_bins"]), "bin solved by Capytaine (else "
+            "solved": var("omega", np.isin(np.arange(len(om)), r["solved_bins"]), "bin solved by Capytaine at 0 and 10 kn (else "
                           "interpolated, limit or tail)", "1"),
+            "solved_by_speed": var(("speed_knots", "omega"), np.stack([np.isin(np.arange(len(om)), r["bins_of"][s])
+                                                                       for s in SPEEDS]),
+                                   "bin solved by Capytaine at that speed (else interpolated, limit or tail)", "1"),
             "wave_omega": var(("speed_knots", "omega"), np.stack([seaway.wave_frequency(om, s) for s in SPEEDS]),
                               "wave frequency of the head-sea wave met at omega", "rad/s"),
         },
@@ -294,11 +359,13 @@ def _attrs(r: dict, g: hull.Geometry, *, panel_size: float, stride: int, seconds
                                  "(numpy's sign; Capytaine's own value is the complex conjugate)",
         "dof_convention": "Heave up; Pitch a right-handed rotation about +y (y to port) through the origin on the mean "
                           "free surface: bow-down positive, as the report's theta",
-        "forward_speed_method": "added_mass / radiation_damping at 10 kn: zero-speed 3-D Capytaine coefficients at the "
-                                "encounter frequency with the strip-theory speed terms of Salvesen, Tuck and Faltinsen "
-                                "(1970); *_capytaine_forward_speed: Capytaine's approximate forward-speed model (its "
-                                "B55 turns negative at 10 kn for this hull, so it is kept for comparison only); "
-                                "excitation_force at 10 kn: Capytaine's forward-speed diffraction + Froude-Krylov",
+        "forward_speed_method": "added_mass / radiation_damping at every forward speed: zero-speed 3-D Capytaine "
+                                "coefficients at the encounter frequency with the strip-theory speed terms of Salvesen, "
+                                "Tuck and Faltinsen (1970); *_capytaine_forward_speed: Capytaine's approximate "
+                                "forward-speed model (its B55 turns negative at 10 kn for this hull, so it is kept for "
+                                "comparison only); excitation_force at every forward speed: Capytaine's forward-speed "
+                                "diffraction + Froude-Krylov, computed from the fitted hull (at 5, 15 and 20 kn there is "
+                                "no table to compare with)",
         "omega_zero_bin": "A(0) of Capytaine at zero speed (rigid free surface), B(0) = 0, excitation [C33, C35]; the "
                           "U/omega^2 and U^2/omega^2 speed terms have no finite limit and are left out of this bin",
         "high_frequency_tail": f"bins above omega_solved_max: A = A_inf + (A(omega_c) - A_inf)(omega_c/omega)^2, "
@@ -306,6 +373,7 @@ def _attrs(r: dict, g: hull.Geometry, *, panel_size: float, stride: int, seconds
         "omega_solved_max": float(r["omega"][r["i_c"]]),
         "d_omega": D_OMEGA, "n_time": N_TIME, "heading_deg": 180.0, "rho": RHO, "g": G,
         "panel_size_m": panel_size, "nb_faces": r["nb_faces"], "frequency_stride": stride,
+        "frequency_stride_by_speed": repr({s: (stride if stride > 1 else SPEED_STRIDE.get(s, 1)) for s in SPEEDS}),
         "geometry": repr(g.as_dict()), "irregular_frequencies": "no lid: the first irregular frequency of the thin "
                                                                   "struts lies above omega_solved_max",
         "build_seconds": round(seconds, 1),
@@ -320,20 +388,31 @@ def _capytaine_version() -> str:
 
 
 def build_database(out: Path | str | None = None, coarse: bool = False, progress: bool = True,
-                   craft_path: Path | str | None = None) -> Path:
+                   craft_path: Path | str | None = None, known: dict | None = None,
+                   reuse: Path | str | None = None) -> Path:
     """(Re)compute the database of the craft in data/swath6a.toml and write it atomically.
 
-    Full: 1.4 m panels (1,852), every bin up to omega_solved_max (68 bins, to 2.89 rad/s), about
-    4.5 minutes on two cores. ``coarse``: 2.5 m panels, every 4th bin, about 20-30 s; for the drift
+    Full: 1.4 m panels (1,852), every bin up to omega_solved_max (68 bins, to 2.89 rad/s), five
+    speeds (see the attribute ``build_seconds`` for the time it took). ``coarse``: 2.5 m panels, every 4th bin, about 20-30 s; for the drift
     test (tests/test_hydro_coarse_rebuild.py).
-    ``python -m swathlib hydro [--out PATH] [--coarse]`` calls this.
+    ``python -m swathlib hydro [--out PATH] [--coarse]`` calls this (in full). ``reuse``: a stored
+    database of the same craft, mesh and grid whose solves are kept (only the speeds it lacks are
+    solved); ``known``: further solves (:func:`speed_sweep`, e.g. made in parallel processes).
     """
     out = Path(out) if out is not None else HYDRO_PATH
     craft = craft_mod.load(craft_path)
     g = craft_mod.geometry(craft)
     panel, stride = (COARSE_PANEL_SIZE, COARSE_STRIDE) if coarse else (PANEL_SIZE, 1)
+    known = dict(known or {})
+    if reuse is not None:
+        base = load(reuse)
+        if (base.attrs.get("geometry") != repr(g.as_dict()) or float(base.attrs.get("panel_size_m")) != panel
+                or int(base.attrs.get("frequency_stride")) != stride):
+            raise ValueError(f"{reuse}: another craft, mesh or frequency stride; rebuild without reuse")
+        known = {**solves_of(base), **known}
     t0 = time.time()
-    r = compute(g, panel_size=panel, stride=stride, progress=progress, c=craft_mod.hydrostatic_stiffness(craft))
+    r = compute(g, panel_size=panel, stride=stride, progress=progress, c=craft_mod.hydrostatic_stiffness(craft),
+                known=known)
     ds = to_dataset(r, craft, g, panel_size=panel, stride=stride, seconds=time.time() - t0)
     return io.write(ds, out)
 
@@ -383,11 +462,13 @@ def _check_database(ds: xr.Dataset, path) -> None:
 def at_speed(ds, speed_knots: float):
     """The database's radiation coefficients at ``speed_knots``, as a one-speed dataset.
 
-    0 and 10 kn are the stored values. Any other speed is computed the way the database computes its
-    10 kn entry (:mod:`swathlib.hydro`): the zero-speed coefficients at the encounter frequency with the
-    Salvesen-Tuck-Faltinsen speed terms (:func:`swathlib.stf_speed_corrections`, polynomial in U0)
-    and the database's high-frequency tail above ``omega_solved_max``. It is the database's own model
-    evaluated at another speed, not an interpolation between 0 and 10 kn.
+    The stored speeds (0, 5, 10, 15, 20 kn) are the stored values, excitation included. Any other
+    speed is computed the way the database computes its forward-speed entries (:mod:`swathlib.hydro`):
+    the zero-speed coefficients at the encounter frequency with the Salvesen-Tuck-Faltinsen speed terms
+    (:func:`swathlib.stf_speed_corrections`, polynomial in U0) and the database's high-frequency tail
+    above ``omega_solved_max``. It is the database's own model evaluated at another speed, not an
+    interpolation between stored speeds. Such a dataset has no excitation (or other speed-dependent
+    variable) at all, rather than the zero-speed one under another label: :func:`excitation` says why.
     """
     s = float(speed_knots)
     if s in [float(v) for v in ds.speed_knots.values]:
@@ -402,10 +483,37 @@ def at_speed(ds, speed_knots: float):
         if i_c < om.size - 1:
             a = tail(om, a, i_c, ds.added_mass_infinite_frequency.values)
             b = tail(om, b, i_c, None)
-    out = base.assign_coords(speed_knots=[s])
+    speed_dependent = [n for n, v in base.data_vars.items()
+                       if "speed_knots" in v.dims and n not in ("added_mass", "radiation_damping")]
+    out = base.drop_vars(speed_dependent).assign_coords(speed_knots=[s])
     out["added_mass"] = (dims, a[None])
     out["radiation_damping"] = (dims, b[None])
     return out
+
+
+def excitation(ds, speed_knots: float, omega_e) -> np.ndarray:
+    """The hull's wave exciting loads F_EXT per metre of wave amplitude at encounter frequencies ``omega_e``.
+
+    (n, 2) complex [heave force N/m, pitch moment N m/m] in the report's phase convention (the
+    attribute ``excitation_convention``: ``|F| sin(omega_e t + arg F)`` for the wave ``sin(omega_e t)``),
+    the database's ``excitation_force`` at one of its speeds. ``omega_e`` must be bins of its grid
+    (the tabulated encounter frequencies of Appendix A are). Capytaine solves the diffraction problem
+    at each speed; a speed the database does not hold is a clear error (no interpolation in speed).
+    """
+    s = float(speed_knots)
+    held = [float(v) for v in ds.speed_knots.values]
+    if s not in held:
+        raise ValueError(f"speed_knots={speed_knots!r}: the hydrodynamic database holds the excitation at "
+                         f"{', '.join(f'{v:g}' for v in held)} kn only; use one of them (or add the speed to "
+                         f"hydro.SPEEDS and rebuild with `python -m swathlib hydro`)")
+    w = np.atleast_1d(np.asarray(omega_e, dtype=float))
+    om = ds.omega.values
+    k = np.rint(w / (om[1] - om[0])).astype(int)
+    if np.any(k < 0) or np.any(k >= om.size) or not np.allclose(om[np.clip(k, 0, om.size - 1)], w, rtol=0, atol=1e-9):
+        raise ValueError(f"omega_e must be bins of the database's grid (multiples of {om[1] - om[0]:.4g} rad/s "
+                         f"up to {om[-1]:.4g}), got {w!r}")
+    f = ds.excitation_force.sel(speed_knots=s).transpose("omega", "influenced_dof").values
+    return f[k][:, [list(ds.influenced_dof.values).index(d) for d in DOFS]]
 
 
 def natural_frequencies(ds: xr.Dataset, speed_knots: float = 0.0) -> dict:

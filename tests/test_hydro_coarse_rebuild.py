@@ -1,10 +1,10 @@
 """The coarse rebuild of the database reproduces the stored one (the database cannot drift from its code).
 
-``build_database(coarse=True)`` (2.5 m panels, every 4th bin; about half a minute) against the stored
-database (1.4 m panels) at the bins the coarse build solves. Tolerances, from the mesh convergence
-of this hull (measured: added mass 4.3%, damping 4.1%, excitation 6.8% at most, the 10 kn pitch
-moment being the worst): added mass and damping within 6% of their peak over the solved range,
-excitation within 9%; the matrices exactly. A change of the code or of the craft that moves the
+``build_database(coarse=True)`` (2.5 m panels, every 4th bin, five speeds; about a minute unloaded)
+against the stored database (1.4 m panels) at the bins the coarse build solves. Tolerances, from the
+mesh convergence of this hull (measured: added mass 4.3%, damping 4.2%, excitation 6.8% at 10 kn and
+9.4% at 20 kn, the pitch moment being the worst and growing with speed): added mass and damping within
+6% of their peak over the solved range, excitation within 10%; the matrices exactly. A change of the code or of the craft that moves the
 database by more than the mesh does shows here.
 """
 import os
@@ -16,7 +16,7 @@ import pytest
 
 from swathlib import hydro
 
-TOL = {"added_mass": 0.06, "radiation_damping": 0.06, "excitation_force": 0.09}
+TOL = {"added_mass": 0.06, "radiation_damping": 0.06, "excitation_force": 0.10}
 
 
 @pytest.fixture(scope="module")

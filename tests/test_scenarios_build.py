@@ -18,7 +18,9 @@ def test_overrides_reproduce_the_scenario_and_batch_the_phases():
     batch = scenarios.build("scenario1", craft=c, hydro_ds=ds, phase=phases)
     one = scenarios.build("scenario1", craft=c, hydro_ds=ds, phase=phases[1])
     np.testing.assert_array_equal(batch.f_ext[1], one.f_ext)
-    # the studies' point at a scenario's speed is the scenario's problem (H, waves, phases)
+    # the studies' point at a scenario's speed is the scenario's problem (H, waves, phases) with the hull's loads
     point = study.build_point(10.0)
     np.testing.assert_array_equal(point.H, base.H)
-    np.testing.assert_array_equal(point.f_ext, base.f_ext)
+    np.testing.assert_array_equal(point.wave, base.wave)
+    hull = scenarios.build("scenario1", craft=c, hydro_ds=ds, loads=study.hull_excitation(10.0, t.omega_e.values))
+    np.testing.assert_array_equal(point.f_ext, hull.f_ext)

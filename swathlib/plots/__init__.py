@@ -13,6 +13,7 @@ One module per group of chapters, every name re-exported here (``plots.fig4_heav
 - :mod:`.nfd`: chapter 7 (Fig. 3, loop gain, convergence histories, spectrum by bin class);
 - :mod:`.results`: chapters 8-11 (Figs 4-13, equivalent-linearization spread);
 - :mod:`.study`: chapter 12 (convergence map, ensembles, sweep scaling);
+- :mod:`.atlas`: chapter 12's atlas section (equivalent-linearization discrepancy maps);
 - :mod:`.discrepancy`: chapters 8-11 (hull emergence, the explanations of the EL discrepancy);
 - :mod:`.course`: the course chapters (the teaching NFD solver, the reference programs as equations, the
   closed loop of chapter 6, the forward-speed pitch damping of chapter 4);
@@ -22,6 +23,7 @@ One module per group of chapters, every name re-exported here (``plots.fig4_heav
 from __future__ import annotations
 
 from ._common import save_figure
+from .atlas import atlas_context, atlas_map, atlas_maps, excitation_by_speed
 from .controller import controller_response, fig2_controller_flowchart, tustin_step_response
 from .course import (closed_loop_response, describing_function, iterate_spectra, kernel_truncation,
                      pitch_damping_at_speed, residual_histories)
@@ -50,8 +52,8 @@ __all__ = ["fig14_spectra", "save_figure", "readme_figure", "sine_wave_approxima
            "damping_comparison", "loop_gain_by_frequency", "convergence_histories", "nfd_spectrum",
            "hull_mesh", "hydro_coefficients", "eqlin_discrepancy_spread", "convergence_map",
            "loop_gain_boundary", "ensemble_spectra", "ensemble_discrepancy", "ensemble_significant",
-           "sweep_scaling", "plot_excitation_vs_report",
-           "hull_emergence", "eqlin_scale_curve", "eqlin_explanations", "eqlin_heave_at_scale",
+           "sweep_scaling", "plot_excitation_vs_report", "atlas_map", "atlas_maps", "atlas_context",
+           "excitation_by_speed", "hull_emergence", "eqlin_scale_curve", "eqlin_explanations", "eqlin_heave_at_scale",
            "residual_histories", "iterate_spectra", "closed_loop_response", "describing_function",
            "kernel_truncation", "pitch_damping_at_speed",
            "ProgramSweep", "program_sweep", "ControllerSweep", "controller_sweep"]
