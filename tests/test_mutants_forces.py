@@ -87,3 +87,14 @@ def test_mean_jacobian_at_low_speed_is_the_finite_difference(speed, pitch, heave
     scale = max(np.abs(fx).max(), np.abs(fv).max())
     np.testing.assert_allclose(jx, fx, atol=1e-5 * scale)
     np.testing.assert_allclose(jv, fv, atol=1e-5 * scale)
+
+
+def test_fin_deflection_checks_name_delta_and_the_fix():
+    _, _, model, _ = viscous_model(10.0)
+    x = v = np.zeros((2, GRID.n_time))
+    with pytest.raises(ValueError, match=r"^delta contains NaN or infinite values: give the fin deflections in rad, "
+                                         r"positive trailing edge up$"):
+        model(GRID.t, x, v, delta=np.full((4, GRID.n_time), np.nan))
+    with pytest.raises(ValueError, match=r"^delta has shape \(3, 512\): expected \(\.\.\., 4, 512\), one row per fin "
+                                         r"\(fin_index 0\.\.3\) and one column per time sample$"):
+        model(GRID.t, x, v, delta=np.zeros((3, GRID.n_time)))

@@ -36,7 +36,8 @@ MUTMUT = Path(sys.executable).with_name("mutmut")
 #: module -> the tests that cover it (fast: a few seconds each). Priority order.
 SUBSETS = {
     "forces": ["test_forces_elements.py", "test_forces_model.py", "test_reference_forces.py",
-               "test_timedomain_forces.py", "test_mutants_forces.py"],
+               "test_timedomain_forces.py", "test_mutants_forces.py",
+               "test_mutants_eqlin.py"],   # eqlin's batches reach forces.orbital_velocity_spectrum
     "controller": ["test_controller_lag.py", "test_controller_periodic.py", "test_report_numbers.py",
                    "test_reference_controller.py"],
     "eqlin": ["test_eqlin_describing_function.py", "test_reference_eqlin_constants.py", "test_discrepancy_scale.py",
