@@ -202,7 +202,7 @@ def equivalent_reason(minus: list[str], plus: list[str]) -> str | None:
                 and "np.atleast_1d(np.asarray(" in m:
             return (f"the {dt} cast of an input that enters {dt} arithmetic at once (one of several casts on the "
                     "line): only an intermediate dtype differs")
-    if re.match(r"\s*(logger|log)\.(debug|info|warning)\(", m):
+    if re.match(r"\s*(logger|log)\.(debug|info|warning)\(", m, re.IGNORECASE):
         return "a log message's text or arguments: no result depends on it"
     for dt in ("float", "str", "complex"):
         for alt in (f"dtype={dt}", f", {dt})"):
