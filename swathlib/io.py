@@ -144,13 +144,23 @@ def annotate(ds: xr.Dataset) -> xr.Dataset:
     return ds
 
 
+#: What a result depends on, for the ``+dirty`` mark of :func:`git_commit`: the code and the input data.
+_CODE_AND_INPUTS = ("swathlib", "pyproject.toml", "data/swath6a.toml", "data/swath6a_hydro.nc", "data/craft_fit.json",
+                    "data/appendix_a.csv", "data/appendix_a_errata.csv")
+
+
 def git_commit(default: str = "unknown") -> str:
-    """The git commit of the swathlib source tree (with ``+dirty`` if it has uncommitted changes)."""
+    """The git commit of the swathlib source tree (``+dirty`` if the code or its inputs have uncommitted changes).
+
+    Only the code and the inputs count (:data:`_CODE_AND_INPUTS`), not the result files a run itself
+    rewrites: a result regenerated after another result of the same run is still written by that commit.
+    """
     root = Path(__file__).resolve().parent.parent
     try:
         sha = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True,
                              timeout=10, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--",
+                                *_CODE_AND_INPUTS], cwd=root,
                                capture_output=True, text=True, timeout=10).stdout.strip()
         return sha + ("+dirty" if dirty else "")
     except (OSError, subprocess.SubprocessError):
