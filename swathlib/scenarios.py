@@ -37,7 +37,7 @@ from .controller import FinController
 __all__ = ["Scenario", "SCENARIOS", "Problem", "build", "solve_nfd", "solve_eqlin", "method_survey", "run",
            "RESULTS_DIR", "solve_programs", "heave_resonance", "eqlin_discrepancy", "resonance_comparison",
            "load_results", "summary", "verify_results", "variant_name", "scenario_for", "eqlin_experiment",
-           "seed_spread", "sensitivity", "emergence", "EMERGENCE_STATIONS"]
+           "emergence", "EMERGENCE_STATIONS"]
 
 RESULTS_DIR = report.DATA_DIR / "results"
 DOFS = io.DOFS
@@ -729,71 +729,3 @@ def eqlin_experiment(name: str = "scenario3") -> pd.DataFrame:
             row[f"{short} vs NFD (%)"] = 100 * (el - nfd_amp) / nfd_amp
         rows.append(row)
     return pd.DataFrame(rows).set_index("sea")
-
-
-def seed_spread(name: str, seeds=range(1, 21)) -> pd.DataFrame:
-    """The equivalent-linearization discrepancy at heave resonance for many random-phase seeds."""
-    rows = []
-    for seed in seeds:
-        c = resonance_comparison(build(SCENARIOS[name].replace(seed=int(seed))))
-        rows.append({"seed": int(seed), "heave resonance ω (rad/s)": c["omega"], "NFD heave (m)": c["nfd_heave"],
-                     "discrepancy (%)": 100 * c["discrepancy"]})
-    return pd.DataFrame(rows).set_index("seed")
-
-
-def _variant(scn: Scenario, craft, hydro_ds, *, k_yy_scale: float = 1.0, n_sections: int | None = None) -> Problem:
-    """A scenario's problem with the assumed pitch radius of gyration scaled or the hull re-sectioned."""
-    p = build(scn, craft=craft, hydro_ds=hydro_ds)
-    if k_yy_scale != 1.0:
-        inertia = p.coefficients.inertia.copy()
-        inertia[1, 1] *= k_yy_scale ** 2
-        p.coefficients = dataclasses.replace(p.coefficients, inertia=inertia)
-        p.H = linear.receptance(p.coefficients)
-    if n_sections is not None:
-        sec = hull.sections(craft_mod.geometry(craft), n_sections)
-        fins = p.elements.is_fin
-        el = p.elements
-        n_h = sec["x"].size
-        p.elements = forces.Elements(
-            np.r_[["hull"] * n_h, el.kind[fins]], np.r_[sec["x"], el.x[fins]], np.r_[sec["y"], el.y[fins]],
-            np.r_[sec["z"], el.z[fins]], np.r_[sec["area"], el.area[fins]],
-            np.r_[np.full(n_h, craft["viscous.a0"]), el.lift_coefficient[fins]],
-            np.r_[np.full(n_h, craft["viscous.hull_drag_coefficient"] * scn.drag_scale), el.drag_coefficient[fins]],
-            np.r_[np.full(n_h, -1), el.fin_index[fins]])
-        p.force = forces.ViscousForces(p.elements, p.waves, p.force.speed, p.grid.t, controller=scn.fin_controller)
-    return p
-
-
-def _headline(p: Problem) -> dict:
-    c = resonance_comparison(p)
-    return {"heave at resonance (m)": c["nfd_heave"], "eq. lin. discrepancy (%)": 100 * c["discrepancy"]}
-
-
-def sensitivity(seeds=range(1, 21)) -> pd.DataFrame:
-    """The headline numbers against the random phases and the assumed parameters (issue: scenarios).
-
-    Rows: the report's scenarios at the defaults; the spread over ``seeds``; the lag time constant tau
-    (scenario 2); the pitch radius of gyration (x 0.8, x 1.2); the number of hull sections per hull
-    (20, 80 against 40). Columns: heave at resonance and the equivalent-linearization discrepancy.
-    """
-    craft, hydro_ds = craft_mod.load(), hydro.load()
-    rows = []
-    def add(label, name, p):
-        rows.append({"variant": label, "scenario": name, **_headline(p)})
-    for name in SCENARIOS:
-        add("default", name, build(SCENARIOS[name], craft=craft, hydro_ds=hydro_ds))
-    for name in ("scenario1", "scenario3"):
-        vals = [_headline(build(SCENARIOS[name].replace(seed=int(s)), craft=craft, hydro_ds=hydro_ds))
-                for s in seeds]
-        for stat, fn in (("mean", np.mean), ("std", np.std), ("min", np.min), ("max", np.max)):
-            rows.append({"variant": f"{len(vals)} seeds: {stat}", "scenario": name,
-                         **{k: float(fn([v[k] for v in vals])) for k in vals[0]}})
-    for tau in (0.1, 1.0):
-        add(f"tau = {tau:g} s", "scenario2", build(SCENARIOS["scenario2"].replace(tau=tau), craft=craft, hydro_ds=hydro_ds))
-    for s in (0.8, 1.2):
-        for name in ("scenario1", "scenario3"):
-            add(f"k_yy x {s:g}", name, _variant(SCENARIOS[name], craft, hydro_ds, k_yy_scale=s))
-    for n in (20, 80):
-        for name in ("scenario1", "scenario3"):
-            add(f"{n} sections per hull", name, _variant(SCENARIOS[name], craft, hydro_ds, n_sections=n))
-    return pd.DataFrame(rows).set_index(["variant", "scenario"])

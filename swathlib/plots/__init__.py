@@ -34,7 +34,7 @@ from .explore import ControllerSweep, ProgramSweep, controller_sweep, program_sw
 from .forces import (angle_of_attack_printed_vs_used, damping_comparison, fig1_velocity_vectors, force_along_hull,
                      lift_drag_laws)
 from .nfd import convergence_histories, fig3_nfd_flowchart, loop_gain_by_frequency, nfd_spectrum
-from .results import (eqlin_discrepancy_spread, fig4_heave_amplitude, fig5_heave_phase, fig6_pitch_amplitude,
+from .results import (fig4_heave_amplitude, fig5_heave_phase, fig6_pitch_amplitude,
                       fig7_pitch_phase, fig8_heave_amplitude, fig9_heave_phase, fig10_pitch_amplitude,
                       fig11_pitch_phase, fig12_fin_order_and_angle, fig13_heave_with_and_without_controller,
                       response_figure)
@@ -50,7 +50,7 @@ __all__ = ["fig14_spectra", "save_figure", "readme_figure", "sine_wave_approxima
            "fig11_pitch_phase", "fig12_fin_order_and_angle", "fig13_heave_with_and_without_controller",
            "transfer_functions", "angle_of_attack_printed_vs_used", "lift_drag_laws", "force_along_hull",
            "damping_comparison", "loop_gain_by_frequency", "convergence_histories", "nfd_spectrum",
-           "hull_mesh", "hydro_coefficients", "eqlin_discrepancy_spread", "convergence_map",
+           "hull_mesh", "hydro_coefficients", "convergence_map",
            "loop_gain_boundary", "ensemble_spectra", "ensemble_discrepancy", "ensemble_significant",
            "sweep_scaling", "plot_excitation_vs_report", "atlas_map", "atlas_maps", "atlas_context",
            "excitation_by_speed", "hull_emergence", "eqlin_scale_curve", "eqlin_explanations", "eqlin_heave_at_scale",

@@ -1,18 +1,16 @@
 """Figures of the scenarios' results (book chapters 8-11): the report's Figures 4-13 (response
 amplitudes and phases of scenarios 1-3, fin order and angle, heave with and without the controller) from
-the datasets of ``python -m swathlib run``, and the spread of the equivalent-linearization discrepancy."""
+the datasets of ``python -m swathlib run``."""
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import report
 from ._common import DOF_AMPLITUDE
 
 __all__ = ["response_figure", "fig4_heave_amplitude", "fig5_heave_phase", "fig6_pitch_amplitude",
            "fig7_pitch_phase", "fig8_heave_amplitude", "fig9_heave_phase", "fig10_pitch_amplitude",
-           "fig11_pitch_phase", "fig12_fin_order_and_angle", "fig13_heave_with_and_without_controller",
-           "eqlin_discrepancy_spread"]
+           "fig11_pitch_phase", "fig12_fin_order_and_angle", "fig13_heave_with_and_without_controller"]
 
 
 #: Markers of the three programs, after the report's legend (time domain, NFD, the linear program's triangle).
@@ -149,24 +147,5 @@ def fig13_heave_with_and_without_controller(s1, s2):
     ax.plot(s2.time.values, s2.motion.sel(simulation="nfd", dof="heave").values, "C0", lw=1, label="with controller")
     ax.set(xlabel="time (s)", ylabel="heave Z0 (m)",
            title="Figure 13: one cycle of heave displacement with and without controller")
-    ax.legend(fontsize=8)
-    return fig
-
-
-def eqlin_discrepancy_spread(spreads: dict, report_values=None):
-    """The equivalent-linearization discrepancy at heave resonance over random-phase seeds, per scenario,
-    beside the report's single numbers (11 % at 10 kn, 35 % at 0 kn).
-
-    ``spreads``: {scenario name: sequence of discrepancies in per cent}.
-    """
-    report_values = report_values or {k: 100 * v for k, v in report.EQLIN_DISCREPANCY.items()}
-    fig, ax = plt.subplots(figsize=(8, 3.4), layout="constrained")
-    for i, (name, values) in enumerate(spreads.items()):
-        v = np.asarray(values, dtype=float)
-        ax.hist(v, bins=12, alpha=0.5, color=f"C{i}", label=f"{name}: {len(v)} seeds, mean {v.mean():.1f} %")
-        if name in report_values:
-            ax.axvline(report_values[name], color=f"C{i}", lw=2, ls="--", label=f"{name}: the report ({report_values[name]:g} %)")
-    ax.set(xlabel="|A_EL − A_NFD| / A_NFD at heave resonance (%)", ylabel="number of seeds",
-           title="Equivalent linearization against NFD: one seed or many")
     ax.legend(fontsize=8)
     return fig
