@@ -162,7 +162,10 @@ def _cmd_bench(args):
         if args.set:
             raise UserError("--set applies to a scenario benchmark, not to --methods")
         result = bench.nfd_benchmark(repeats=args.repeat)
-        print(json.dumps(_strict_json(result), allow_nan=False) if args.json else bench.format_nfd_benchmark(result))
+        if args.json:
+            _print_json(result)
+        else:
+            print(bench.format_nfd_benchmark(result))
         return
     if args.scenario not in scenarios.SCENARIOS:
         raise UserError(f"unknown scenario {args.scenario!r}: choose scenario1, scenario2 or scenario3")

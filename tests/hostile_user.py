@@ -5,6 +5,7 @@
 Each row is one kind of bad input or fault. It is classified as
   clean      one line naming the field or file (exit 2 at the CLI), nothing left behind
   right      the right answer (where the input is legal but used to give a wrong one)
+  skipped    the fault could not be staged here (mounting a tmpfs needs root); counted apart
   traceback  a traceback, a crash or an exit status other than 0/2
   partial    a temporary or partial file left behind
   data lost  a shipped file under data/ changed
@@ -133,7 +134,7 @@ def main(quick=False):
         d = scratch / "ro"
         d.mkdir()
         if subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=10k", "tmpfs", str(d)], capture_output=True).returncode:
-            return "right", "skipped: cannot mount (not root)"
+            return "skipped", "cannot mount a tmpfs (not root)"
         try:
             return classify_cli(cli("run", "scenario1", "--out", str(d)), None, before, says="read-only")
         finally:
@@ -191,7 +192,7 @@ def main(quick=False):
         d = scratch / "full"
         d.mkdir()
         if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=150k", "tmpfs", str(d)], capture_output=True).returncode:
-            return "right", "skipped: cannot mount (not root)"
+            return "skipped", "cannot mount a tmpfs (not root)"
         try:
             return classify_cli(cli("run", "all", "--out", str(d)), d, before, says="no space left")
         finally:
@@ -334,7 +335,7 @@ def main(quick=False):
     ''')
 
     shutil.rmtree(scratch, ignore_errors=True)
-    counts = {k: sum(1 for r in rows if r[1] == k) for k in ("clean", "right", "traceback", "partial", "data lost", "wrong")}
+    counts = {k: sum(1 for r in rows if r[1] == k) for k in ("clean", "right", "skipped", "traceback", "partial", "data lost", "wrong")}
     print(f"\n{len(rows)} kinds tried: " + ", ".join(f"{v} {k}" for k, v in counts.items()))
     return 0 if counts["traceback"] + counts["partial"] + counts["data lost"] + counts["wrong"] == 0 else 1
 

@@ -171,11 +171,7 @@ def test_solution_is_self_consistent():
     el, waves, grid = _case(speed)
     terms = eqlin.element_terms(el, waves, speed, grid)
     om = grid.omega
-    H = np.zeros((grid.n_bins, 2, 2), complex)
-    H[:, 0, 0] = 1 / (2.0e5 - 4.0e5 * om ** 2 + 1j * om * 2.0e4)
-    H[:, 1, 1] = 1 / (8.0e7 - 3.0e8 * om ** 2 + 1j * om * 1.0e7)
-    f = np.zeros((grid.n_bins, 2), complex)
-    f[17] = [2.0e5, 3.0e6j]
+    H, f = _system(grid)
     X, c, hist = eqlin.solve_terms(om, H, f, terms)
     c_of_X = terms.coefficients(terms.velocity(om, X), "describing_function")
     np.testing.assert_allclose(c, c_of_X, rtol=1e-8)
