@@ -224,6 +224,7 @@ def element_terms(elements: forces.Elements, waves, speed: float, grid: spectral
     ``zero_speed_fins='off'``).
     """
     _check_method(method)
+    forces.check_zero_speed_fins(zero_speed_fins)
     speed = float(speed)
     el, q = elements, 0.5 * rho * elements.area
     n_el = len(el)

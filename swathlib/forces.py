@@ -51,13 +51,20 @@ __all__ = [
     "Elements", "Waves", "ViscousForces", "ElementForces",
     "relative_velocity", "angle_of_attack", "orbital_velocity_spectrum", "hull_section_forces", "fin_forces",
     "small_angle_damping", "small_angle_stiffness", "small_angle_force_matrix",
-    "equivalent_drag_damping",
+    "equivalent_drag_damping", "ZERO_SPEED_FINS", "check_zero_speed_fins",
 ]
 
 LOG = logging.getLogger(__name__)
 
 _KINDS = ("hull", "fin")
-_ZERO_SPEED_FINS = ("drag", "off")
+ZERO_SPEED_FINS = ("drag", "off")   # what the fins do at U0 = 0: drag only, or left out ("not force effectors")
+
+
+def check_zero_speed_fins(value) -> str:
+    """The one check of a ``zero_speed_fins`` option (ViscousForces, eqlin): 'drag' or 'off'."""
+    if not isinstance(value, str) or value not in ZERO_SPEED_FINS:
+        raise ValueError(f"zero_speed_fins must be one of {ZERO_SPEED_FINS}, got {value!r}")
+    return value
 
 
 def _finite(name: str, value, fix: str) -> np.ndarray:
@@ -515,8 +522,7 @@ class ViscousForces:
         self.elements, self.waves, self.rho = elements, waves, float(rho)
         self.speed = _check_speed(speed)
         self.t = _readonly(_finite("t", np.atleast_1d(t), "give finite time samples in s"))
-        if zero_speed_fins not in _ZERO_SPEED_FINS:
-            raise ValueError(f"zero_speed_fins must be one of {_ZERO_SPEED_FINS}, got {zero_speed_fins!r}")
+        check_zero_speed_fins(zero_speed_fins)
         if delta is not None and controller is not None:
             raise ValueError("give either a prescribed delta or a controller, not both")
         if self.speed == 0 and (delta is not None or controller is not None):

@@ -310,6 +310,12 @@ def test_refusals_name_the_problem_and_the_way_out():
     H3 = np.tile(np.eye(3, dtype=complex), (GRID.n_bins, 1, 1))
     with pytest.raises(ValueError, match=r"^the viscous elements act in heave and pitch: the system must have 2 DOFs$"):
         eqlin.solve(H3, GRID, np.zeros((GRID.n_bins, 3)), model.elements, model.waves, model.speed)
+    # the same option and the same check as forces.ViscousForces: a misspelt value is refused, not read as "drag"
+    for bad in ("of", "OFF", None, 0):
+        with pytest.raises(ValueError, match=r"^zero_speed_fins must be one of \('drag', 'off'\), got "):
+            eqlin.solve(coeffs, GRID, f_ext, model.elements, model.waves, 0.0, zero_speed_fins=bad)
+        with pytest.raises(ValueError, match=r"^zero_speed_fins must be one of"):
+            forces.ViscousForces(model.elements, model.waves, 0.0, GRID.t, zero_speed_fins=bad)
 
 
 def test_dataset_attributes():

@@ -98,3 +98,21 @@ def test_fin_deflection_checks_name_delta_and_the_fix():
     with pytest.raises(ValueError, match=r"^delta has shape \(3, 512\): expected \(\.\.\., 4, 512\), one row per fin "
                                          r"\(fin_index 0\.\.3\) and one column per time sample$"):
         model(GRID.t, x, v, delta=np.zeros((3, GRID.n_time)))
+
+
+def test_orbital_velocity_spectrum_of_a_two_dimensional_batch_of_seas():
+    """Phases (2, 3, n_waves) give (2, 3, n_bins, n_el) and each sea equals the reference U_Z built from the
+    wave parameters (test_mutants_eqlin._uz, independent of forces); U_X = i U_Z."""
+    from test_mutants_eqlin import _uz
+    from test_timedomain_synthetic import KNOT, elements, seaway
+    waves, _, _ = seaway(10.0)
+    el = elements()
+    phases = np.random.default_rng(7).uniform(0, 2 * np.pi, (2, 3, waves.amplitude.size))
+    batch = forces.Waves.head_seas(waves.amplitude, waves.omega_e, 10.0 * KNOT, phases)
+    ux, uz = forces.orbital_velocity_spectrum(batch, el, GRID)
+    assert uz.shape == ux.shape == (2, 3, GRID.n_bins, len(el))
+    np.testing.assert_allclose(uz, _uz(batch, el, GRID), rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(ux, 1j * uz, rtol=0, atol=0)
+    for i, j in np.ndindex(2, 3):
+        one = forces.Waves.head_seas(waves.amplitude, waves.omega_e, 10.0 * KNOT, phases[i, j])
+        np.testing.assert_allclose(uz[i, j], forces.orbital_velocity_spectrum(one, el, GRID)[1], rtol=1e-13)

@@ -171,3 +171,24 @@ def test_grid_uniformity_is_checked_to_1e_9_of_the_step():
     t = np.arange(64) * 2.3 + 2e-9 * (-1.0) ** np.arange(64)
     with pytest.raises(ValueError, match="^t must be uniformly spaced"):
         c.periodic(np.zeros(64), t)
+
+
+@pytest.mark.parametrize("where", ["wrap only", "wrap only, next sample close"])
+def test_a_jump_only_across_the_period_boundary_is_rate_limited(where):
+    """A periodic lag output whose only jump above the step is from its last sample back to its first: the
+    fin cannot follow it, so the periodic solution is not the input. Reference: the limiter of the text
+    (delta_k = delta_{k-1} + clip(y_k - delta_{k-1}, -s, s)) marched here over many periods from rest."""
+    from swathlib.controller import _periodic_rate_limit
+    s = 0.01
+    if where == "wrap only":        # a sawtooth: interior steps 0.9 s, the wrap 35 s
+        y = 0.9 * s * np.arange(40)
+    else:                           # interior steps <= 0.6 s; y[1] - y[-1] = 0.9 s <= s but y[0] - y[-1] = 1.5 s
+        y = s * np.concatenate([[0.0], np.linspace(-0.6, -1.5, 30)])
+    ref, d = np.empty_like(y), 0.0
+    for _ in range(400):
+        for k, yk in enumerate(y):
+            d += np.clip(yk - d, -s, s)
+            ref[k] = d
+    out = _periodic_rate_limit(y[None, :], s, 1e-12, 1000)[0]
+    assert np.abs(out - y).max() > 0.3 * s
+    np.testing.assert_allclose(out, ref, rtol=0, atol=1e-12)

@@ -16,8 +16,9 @@ the summary then counts only the re-run mutants; add the earlier summary's kille
 summary.json is kept as summary-before-rerun.json).
 
 Prints, per module, killed / survived / other, the score and the survivors, and writes
-``$MUTANTS_DIR/<module>/summary.json``. Equivalent mutants (a change that cannot alter any result) are listed
-with the reason in :data:`EQUIVALENT` and counted apart.
+``$MUTANTS_DIR/<module>/summary.json``. The score is caught / (caught + not caught): a mutant that no test of the
+subset reaches ("no tests") counts as not caught, like one that survives. Equivalent mutants (a change that cannot
+alter any result) are listed with the reason in :data:`EQUIVALENT` / :data:`EQUIVALENT_LINES` and set apart.
 """
 from __future__ import annotations
 
@@ -50,6 +51,7 @@ SUBSETS = {
             "test_reference_nfd_residual.py"],
     "linear": ["test_linear_transfer.py", "test_nfd_linear_limit.py", "test_reference_time_domain.py"],
     "timedomain": ["test_timedomain_kernel.py", "test_timedomain_synthetic.py", "test_timedomain_forces.py",
+                   "test_timedomain_simulate.py", "test_consistency_with_nfd.py",
                    "test_reference_time_domain.py", "test_reference_radiation_memory.py"],
 }
 
@@ -119,6 +121,9 @@ EQUIVALENT_LINES: dict[tuple[str, str], str] = {
      "x, v = np.asarray(x, dtype=float), np.asarray(v, dtype=None)"): "v enters float arithmetic only (never written in place)",
     ("x, v = np.asarray(x, dtype=float), np.asarray(v, dtype=float)",
      "x, v = np.asarray(x, dtype=float), np.asarray(v, )"): "v enters float arithmetic only (never written in place)",
+    ("batch = np.broadcast_shapes(*(p[0].shape[:-2] for p in parts))",
+     "batch = np.broadcast_shapes(*(p[1].shape[:-2] for p in parts))"):
+        "p is a group's (lift, drag), computed on the same broadcast state: both have the same shape",
     # spectral
     ("if np.all(np.abs(f - k * d) <= rtol * 1e3 * np.maximum(f, d)):",
      "if np.all(np.abs(f - k * d) < rtol * 1e3 * np.maximum(f, d)):"): "a misfit exactly equal to the tolerance: measure zero",
@@ -172,6 +177,10 @@ EQUIVALENT_LINES: dict[tuple[str, str], str] = {
      "arg, _, _ = _phase_arg(t, x, None, omega_e, phase, speed_knots, heading_deg)"):
         "_phase_arg does not use its amplitude argument",
 }
+
+
+#: mutmut statuses of a mutant the tests did not catch (the rest: killed, timeout, segfault = caught).
+UNCAUGHT = ("survived", "no tests", "suspicious", "skipped", "not checked")
 
 
 def _one_removed(m: str, p: str, old: str, new: str) -> bool:
@@ -281,7 +290,7 @@ def rerun_survivors(dest: Path, module: str, env: dict):
         shutil.copy2(dest / "summary.json", dest / "summary-before-rerun.json")
     _config(dest, module)                     # the module's current test subset
     shutil.copy2(dest / "setup.cfg", dest / "mutants" / "setup.cfg")
-    names = [n for n, s in _status(dest).items() if s == "survived"]
+    names = [n for n, s in _status(dest).items() if s in UNCAUGHT]
     if names:
         subprocess.run(["nice", "-n", "15", str(MUTMUT), "run", "--max-children", "1", *names], cwd=dest, env=env,
                        stdout=open(dest / "mutmut-rerun.log", "w"), stderr=subprocess.STDOUT)
@@ -300,31 +309,35 @@ def run(module: str, *, fresh: bool = True, rerun: bool = False) -> dict:
                        stdout=open(dest / "mutmut.log", "w"), stderr=subprocess.STDOUT)
     status = _status(dest)
     killed = sorted(n for n, s in status.items() if s == "killed")
-    survived_all = sorted(n for n, s in status.items() if s == "survived" and n not in EQUIVALENT)
-    diffs = {n: _diff(dest, n) for n in survived_all}
-    message = [n for n in survived_all if is_message_text(*diffs[n])]
-    by_rule = {n: r for n in survived_all if n not in message and (r := equivalent_reason(*diffs[n]))}
-    survived = [n for n in survived_all if n not in message and n not in by_rule]
+    # Every mutant the tests did not catch counts against the score: one that survived its tests and one that
+    # no test reaches ("no tests") alike; only the reviewed equivalent ones are set apart.
+    uncaught = sorted(n for n, s in status.items() if s in UNCAUGHT and n not in EQUIVALENT)
+    diffs = {n: _diff(dest, n) for n in uncaught}
+    message = [n for n in uncaught if is_message_text(*diffs[n])]
+    by_rule = {n: r for n in uncaught if n not in message and (r := equivalent_reason(*diffs[n]))}
+    survived = [n for n in uncaught if n not in message and n not in by_rule]
     equivalent = sorted(n for n, s in status.items() if n in EQUIVALENT)
     EQUIVALENT.update(by_rule)
     equivalent += sorted(by_rule)
-    other = {n: s for n, s in status.items() if s not in ("killed", "survived")}
-    # timeouts count as killed (the mutant hangs the tests), as mutmut itself reports them
-    caught = len(killed) + sum(1 for s in other.values() if s == "timeout")
+    # timeouts count as killed (the mutant hangs the tests), as mutmut itself reports them; so does a crash
+    caught = len(killed) + sum(1 for s in status.values() if s in ("timeout", "segfault"))
+    other = {n: s for n, s in status.items() if s not in ("killed", "survived", "timeout", "segfault")}
     judged = caught + len(survived) + len(message)
     summary = {"module": module, "tests": SUBSETS[module], "killed": len(killed), "timeout": caught - len(killed),
                "survived": survived, "survived_message_text": message,
-               "equivalent": {n: EQUIVALENT[n] for n in equivalent}, "other": other,
+               "equivalent": {n: EQUIVALENT[n] for n in equivalent},
+               "not_reached": sorted(n for n in survived if status[n] != "survived"), "other": other,
                "score_pct": round(100.0 * caught / judged, 1) if judged else None,
                "score_pct_without_message_text": round(100.0 * caught / (judged - len(message)), 1) if judged else None,
                "diffs": {n: diffs[n] for n in survived}}
     (dest / "summary.json").write_text(json.dumps(summary, indent=1, ensure_ascii=False))
-    print(f"{module}: {len(killed)} killed, {caught - len(killed)} timeout, {len(survived)} survived, "
-          f"{len(message)} survived in message text only, {len(equivalent)} listed equivalent; score "
-          f"{summary['score_pct']} % of non-equivalent ({summary['score_pct_without_message_text']} % without the "
-          f"message-text mutants)")
+    print(f"{module}: {len(killed)} killed, {caught - len(killed)} timeout, {len(survived)} survived "
+          f"({len(summary['not_reached'])} of them reached by no test), {len(message)} survived in message text "
+          f"only, {len(equivalent)} listed equivalent; score {summary['score_pct']} % of non-equivalent "
+          f"({summary['score_pct_without_message_text']} % without the message-text mutants)")
     for n in survived:
-        print(f"  survived: {n}: {' | '.join(diffs[n][0])} -> {' | '.join(diffs[n][1])}")
+        print(f"  survived{' (no test)' if status[n] != 'survived' else ''}: {n}: {' | '.join(diffs[n][0])} -> "
+              f"{' | '.join(diffs[n][1])}")
     return summary
 
 
