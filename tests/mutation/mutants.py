@@ -178,6 +178,14 @@ EQUIVALENT_LINES: dict[tuple[str, str], str] = {
         "_phase_arg does not use its amplitude argument",
 }
 
+# Per-module tables, one file each (tests/mutation/equivalent_<module>.py, with LINES = {(original, mutated): why}
+# and optionally NAMES = {mutant name: why}), so that reviews of different modules do not edit one dict.
+for _f in sorted(Path(__file__).with_name("equivalent_x.py").parent.glob("equivalent_*.py")):
+    _ns: dict = {}
+    exec(compile(_f.read_text(), str(_f), "exec"), _ns)
+    EQUIVALENT_LINES.update({(a.strip(), b.strip()): why for (a, b), why in _ns.get("LINES", {}).items()})
+    EQUIVALENT.update(_ns.get("NAMES", {}))
+
 
 #: mutmut statuses of a mutant the tests did not catch (the rest: killed, timeout, segfault = caught).
 UNCAUGHT = ("survived", "no tests", "suspicious", "skipped", "not checked")
