@@ -48,7 +48,7 @@ SUBSETS = {
     "spectral": ["test_spectral_grid.py", "test_reference_spectral_grid.py", "test_reference_nfd_residual.py", "test_nfd_linear_limit.py",
                  "test_mutants_spectral.py"],
     "nfd": ["test_nfd_methods.py", "test_nfd_linear_limit.py", "test_nfd_consistency_with_solve_ivp.py",
-            "test_reference_nfd_residual.py"],
+            "test_reference_nfd_residual.py", "test_mutants_nfd.py"],
     "linear": ["test_linear_transfer.py", "test_nfd_linear_limit.py", "test_reference_time_domain.py"],
     "timedomain": ["test_timedomain_kernel.py", "test_timedomain_synthetic.py", "test_timedomain_forces.py",
                    "test_timedomain_simulate.py", "test_consistency_with_nfd.py",
