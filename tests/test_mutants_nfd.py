@@ -559,6 +559,7 @@ def test_the_dataset_names_units_and_attributes(tmp_path):
     assert ds["residual"].attrs == {"units": "1", "long_name": "NFD residual max_j ||X_j - Y_j|| / max(||X_j||, "
                                     "||Y_j||), Y = H (F_EXT + F_NL(X)) (eq. 28)"}
     np.testing.assert_allclose(ds["residual"].values, res.residuals)
+    assert ds["iteration"].dims == ("iteration",) and ds["residual"].coords["iteration"].dims == ("iteration",)
     assert ds["iteration"].attrs == {"units": "1", "long_name": "NFD iteration"}
     np.testing.assert_array_equal(ds["iteration"].values, np.arange(res.iterations + 1))
     assert ds.attrs == {"method": "anderson", "tol": 1e-8, "iterations": res.iterations, "converged": 1,

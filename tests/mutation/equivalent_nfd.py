@@ -9,6 +9,8 @@ _LOOP = ("loop_gain: the product is complex whenever one factor is, and eigvals 
 _HF = "H, f_ext = np.asarray(H, dtype=complex), np.asarray(f_ext, dtype=complex)"
 _H_CAST = ("H only multiplies complex arrays (f_ext is cast to complex on the same line; G and the force's "
            "transform are complex) and its finiteness test takes any dtype: a real H gives the same values")
+_F_CAST = ("H is cast to complex on the same line, so H F_EXT, F_EXT + F_NL and the report's beta F_OLD are "
+           "complex whatever f_ext's dtype (a real f_ext: test_real_receptance_and_real_forcing_are_accepted)")
 _BATCH = "self.batch_shape = np.broadcast_shapes(H.shape[:-3], f_ext.shape[:-2])"
 _BATCH_WHY = ("batch_shape only broadcasts f_ext; every use of f_ext (H F_EXT, F_EXT + F_NL, beta F_OLD) "
               "broadcasts it against H's batch axes anyway, and batch_shape is read nowhere else")
@@ -16,19 +18,33 @@ _ASTYPE = "f = f.astype(float, copy=False)"
 _ASTYPE_WHY = ("f is only read after this line (transformed, differenced, stored): a copy or no copy, and "
                "astype(None) (float64), give the same values")
 _LOG = "mon.eps[-1], 1e3 * seconds)"
-_LOG_WHY = "an argument of the LOG.debug message on the line before: no result depends on it"
+_LOG_WHY = ("the milliseconds in the LOG.debug message on the line before (the rest of that message is pinned by "
+            "test_solve_seconds_and_the_debug_log): no result depends on it")
 _NK = "fun, z0, f_tol=0.0, maxiter=mon.max_iter, method=opts[\"krylov_method\"],"
 _NK_WHY = ("scipy calls the callback (the shared monitor) before it checks its own cap: the monitor raises at "
            "max_iter Newton iterations first, with or without scipy's cap (and f_tol = 0 never stops scipy "
            "earlier: a residual exactly 0 passes the shared test first)")
 
+_VIEW = "ndarray.view(None) is view(np.dtype(None)), i.e. view(float64): the same float view as view(float)"
+_G = "G = np.asarray(G, dtype=complex)"
+_G_WHY = ("G only multiplies H (cast to complex in _System) or complex iterates, and its shape test takes any "
+          "dtype: a real G gives the same split, A = (I - H G)^-1 H and alpha = (I - G H)^-1")
+
 LINES: dict[tuple[str, str], str] = {
+    ("return ((ev.X - split.map(ev)) * w).view(float).ravel()",
+     "return ((ev.X - split.map(ev)) * w).view(None).ravel()"): _VIEW,
+    ("z0 = np.ascontiguousarray(X * w).view(float).ravel()", "z0 = np.ascontiguousarray(X * w).view(None).ravel()"):
+        _VIEW,
+    (_G, "G = np.asarray(G, dtype=None)"): _G_WHY,
+    (_G, "G = np.asarray(G, )"): _G_WHY,
     (_HG, _HG.replace("asarray(H, dtype=complex)", "asarray(H, dtype=None)")): _LOOP,
     (_HG, _HG.replace("asarray(H, dtype=complex)", "asarray(H, )")): _LOOP,
     (_HG, _HG.replace("asarray(G, dtype=complex)", "asarray(G, dtype=None)")): _LOOP,
     (_HG, _HG.replace("asarray(G, dtype=complex)", "asarray(G, )")): _LOOP,
     (_HF, _HF.replace("asarray(H, dtype=complex)", "asarray(H, dtype=None)")): _H_CAST,
     (_HF, _HF.replace("asarray(H, dtype=complex)", "asarray(H, )")): _H_CAST,
+    (_HF, _HF.replace("asarray(f_ext, dtype=complex)", "asarray(f_ext, dtype=None)")): _F_CAST,
+    (_HF, _HF.replace("asarray(f_ext, dtype=complex)", "asarray(f_ext, )")): _F_CAST,
     (_BATCH, "self.batch_shape = np.broadcast_shapes(f_ext.shape[:-2])"): _BATCH_WHY,
     (_BATCH, _BATCH.replace("H.shape[:-3]", "H.shape[:-4]")): _BATCH_WHY,
     (_ASTYPE, "f = f.astype(None, copy=False)"): _ASTYPE_WHY,
@@ -49,19 +65,8 @@ LINES: dict[tuple[str, str], str] = {
         "1e30 and 1e+30 are the same float literal",
     ("flat = lambda Z: (Z * w).reshape(bs + (-1,))", "flat = lambda Z: (Z * w).reshape(bs + (-2,))"):
         "numpy takes any negative size in reshape as the one unknown dimension",
-    (_LOG, "None, 1e3 * seconds)"): _LOG_WHY,
-    (_LOG, "mon.eps[-1], None)"): _LOG_WHY,
-    (_LOG, "1e3 * seconds)"): _LOG_WHY,
-    (_LOG, "mon.eps[-1], )"): _LOG_WHY,
-    (_LOG, "mon.eps[+1], 1e3 * seconds)"): _LOG_WHY,
-    (_LOG, "mon.eps[-2], 1e3 * seconds)"): _LOG_WHY,
     (_LOG, "mon.eps[-1], 1e3 / seconds)"): _LOG_WHY,
     (_LOG, "mon.eps[-1], 1001.0 * seconds)"): _LOG_WHY,
     (_NK, _NK.replace("maxiter=mon.max_iter", "maxiter=None")): _NK_WHY,
     (_NK, _NK.replace(" maxiter=mon.max_iter,", "")): _NK_WHY,
-}
-
-#: mutants spanning two lines (LINES takes one-line diffs only)
-NAMES: dict[str, str] = {
-    "swathlib.nfd.x_solve__mutmut_68": _LOG_WHY + " (the iteration count dropped from its arguments)",
 }
