@@ -123,7 +123,7 @@ class Elements:
             raise ValueError("kind must be a non-empty 1-D array of 'hull' / 'fin', one per element")
         bad = ~np.isin(kind, _KINDS)
         if np.any(bad):
-            raise ValueError(f"kind must be 'hull' or 'fin', got {kind[bad][0]!r}")
+            raise ValueError(f"kind must be 'hull' or 'fin', got {str(kind[bad][0])!r}")
         object.__setattr__(self, "kind", _readonly(kind))
         n = kind.size
         for name in ("x", "y", "z", "area", "lift_coefficient", "drag_coefficient"):
@@ -137,7 +137,7 @@ class Elements:
 
     def _check_values(self):
         if np.any(self.area <= 0):
-            raise ValueError(f"area must be positive (m^2), got {self.area[self.area <= 0][0]!r}: "
+            raise ValueError(f"area must be positive (m^2), got {float(self.area[self.area <= 0][0])!r}: "
                              "give the projected plan area of each element")
         for name in ("lift_coefficient", "drag_coefficient"):
             if np.any(getattr(self, name) < 0):

@@ -594,8 +594,10 @@ def _numeric_difference(name, a: np.ndarray, b: np.ndarray, *, rtol, phase_atol,
     if a.dtype.kind not in "fc" and b.dtype.kind not in "fc":
         if a.shape == b.shape and np.array_equal(a, b):
             return None
-        i = int(np.flatnonzero((a != b).ravel())[0]) if a.shape == b.shape else 0
-        return f"{name}{at(i)} is {a.ravel()[i]!r}, the code gives {b.ravel()[i]!r}"
+        if a.shape != b.shape:
+            return f"{name} has shape {a.shape}, the code gives {b.shape}"
+        i = int(np.flatnonzero((a != b).ravel())[0])
+        return f"{name}{at(i)} is {a.ravel()[i].item()!r}, the code gives {b.ravel()[i].item()!r}"
     dt = complex if "c" in (a.dtype.kind, b.dtype.kind) else float
     a, b = a.astype(dt).ravel(), b.astype(dt).ravel()
     nan_a, nan_b = np.isnan(a), np.isnan(b)

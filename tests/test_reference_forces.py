@@ -43,10 +43,8 @@ def _wave_frequency(we, U):
     return we if U == 0 else (-1.0 + np.sqrt(1.0 + 4.0 * U * we / G)) * G / (2.0 * U)
 
 
-def reference(t, state, U, gamma, delta=None, omega_e=OMEGA_E, a_w=A_W):
-    """(lift, drag) per element (..., n_el, nt) and (heave force, pitch moment) (..., 2, nt) from eqs 16-27.
-
-    ``state`` = (Z0, theta, Z0', theta'), each (..., nt); ``delta`` (..., 4, nt) the fin deflections by row."""
+def relative_velocities(t, state, U, gamma, omega_e=OMEGA_E, a_w=A_W):
+    """(V1, V2) per element (..., n_el, nt): eqs 18-19 reconstructed as eqs 24-25, with the orbital velocities."""
     z0, th, z0d, thd = (np.asarray(s, dtype=float)[..., None, :] for s in state)     # (..., 1, nt)
     t = np.atleast_1d(t)
     w = _wave_frequency(omega_e, U)
@@ -61,6 +59,15 @@ def reference(t, state, U, gamma, delta=None, omega_e=OMEGA_E, a_w=A_W):
         zz = zz + mag * np.cos(arg)
     v1 = -U * np.cos(th) + z0d * np.sin(th) - zz * np.sin(th) + zx * np.cos(th)
     v2 = -U * np.sin(th) - z0d * np.cos(th) + xe * thd + zz * np.cos(th) + zx * np.sin(th)
+    return v1, v2
+
+
+def reference(t, state, U, gamma, delta=None, omega_e=OMEGA_E, a_w=A_W):
+    """(lift, drag) per element (..., n_el, nt) and (heave force, pitch moment) (..., 2, nt) from eqs 16-27.
+
+    ``state`` = (Z0, theta, Z0', theta'), each (..., nt); ``delta`` (..., 4, nt) the fin deflections by row."""
+    v1, v2 = relative_velocities(t, state, U, gamma, omega_e, a_w)
+    xe = X[:, None]
     vsq = v1 * v1 + v2 * v2
     a = np.arctan2(v2, -v1)
     q = 0.5 * RHO * vsq * AREA[:, None]
@@ -109,6 +116,30 @@ def test_forces_at_random_states(speed_knots, seed, big):
     if speed_knots == 0:
         assert np.all(parts.lift[4:] == 0)          # fins: no lift at zero speed
         assert np.any(parts.drag[4:] != 0)          # but their cross-flow drag
+
+
+@pytest.mark.parametrize("speed_knots", [0.0, 10.0])
+def test_angles_of_attack_at_random_states(speed_knots):
+    """ViscousForces.angles_of_attack = atan2(V2, -V1) of eqs 21/27 at every element (fins too, also at 0 kn,
+    and before any fin deflection), for a batch of two states and for one instant (scalar t)."""
+    rng = np.random.default_rng(12)
+    U = speed_knots * KNOT
+    t = np.sort(rng.uniform(0, 150, 20))
+    gamma = rng.uniform(0, 2 * np.pi, 3)
+    states = [_state(rng, t.size, big=True) for _ in range(2)]
+    model = _library(U, gamma, t, delta=None if U == 0 else np.full((4, t.size), 0.2))
+    x = np.array([[s[0], s[1]] for s in states])
+    v = np.array([[s[2], s[3]] for s in states])
+    alpha = model.angles_of_attack(t, x, v)
+    assert alpha.shape == (2, X.size, t.size)
+    for b, s in enumerate(states):
+        v1, v2 = relative_velocities(t, s, U, gamma)
+        np.testing.assert_allclose(alpha[b], np.arctan2(v2, -v1), rtol=0, atol=1e-12)
+    assert np.abs(alpha).max() > 0.5                      # large angles, where atan2 and atan differ
+    one = model.angles_of_attack(t[3], x[0, :, 3], v[0, :, 3])
+    v1, v2 = relative_velocities(t[3:4], tuple(c[3:4] for c in states[0]), U, gamma)
+    assert one.shape == (X.size,)
+    np.testing.assert_allclose(one, np.arctan2(v2, -v1)[:, 0], rtol=0, atol=1e-12)
 
 
 @pytest.mark.parametrize("seed", [4, 5])
