@@ -286,11 +286,12 @@ def _periodic_rate_limit(y, step: float, tol: float, max_periods: int) -> np.nda
         yl, d = row.tolist(), float(row[-1])
         for _ in range(max_periods):
             res = _rate_limit_row(yl, d, step)
-            if abs(res[-1] - d) <= tol:
+            mismatch = abs(res[-1] - d)         # end of this pass against its start
+            if mismatch <= tol:
                 break
             d = res[-1]
         else:
             raise ControllerError(f"rate limiter not periodic after {max_periods} periods "
-                                  f"(last mismatch {abs(res[-1] - d):.3g} rad); raise max_periods")
+                                  f"(last mismatch {mismatch:.3g} rad); raise max_periods")
         out[i] = res
     return out.reshape(y.shape)

@@ -56,25 +56,7 @@ SUBSETS = {
 }
 
 #: mutant name -> why it is equivalent (cannot change any result). Filled from the survivors' review.
-EQUIVALENT: dict[str, str] = {
-    # controller (reviewed for this version of the code)
-    "swathlib.controller.x__periodic_rate_limit__mutmut_20": "skips the no-limit shortcut: the marching path "
-        "then returns the same periodic solution (the shortcut is a speed-up)",
-    "swathlib.controller.x__periodic_rate_limit__mutmut_21": "jump exactly equal to the step: clipping by the step "
-        "or following the lag gives the same value",
-    "swathlib.controller.x__periodic_rate_limit__mutmut_26": "another start value for the periodic march: the "
-        "periodic solution is reached whatever the start once the limiter catches up (only the passes differ)",
-    "swathlib.controller.x__periodic_rate_limit__mutmut_27": "as _26: another start value of the periodic march",
-    "swathlib.controller.x__periodic_rate_limit__mutmut_40": "mismatch exactly equal to tol (1e-12 rad): a "
-        "measure-zero boundary",
-    "swathlib.controller.x__rate_limit_row__mutmut_3": "yk - d == step: d + step equals yk, the same value",
-    "swathlib.controller.x__rate_limit_row__mutmut_7": "d - yk == step: d - step equals yk, the same value",
-    "swathlib.controller.x__interpolate__mutmut_14": "the fine spectrum's length past the coarse bins holds only "
-        "zeros: irfft pads or truncates zeros, the same signal",
-    "swathlib.controller.x__interpolate__mutmut_17": "as _14 (n q // 3 + 1 >= n // 2 + 1 for every q >= 2)",
-    "swathlib.controller.x__interpolate__mutmut_18": "as _14: one more zero bin, truncated by irfft",
-    "swathlib.controller.xǁFinControllerǁ_lag__mutmut_21": "lfilter's default axis is -1",
-}
+EQUIVALENT: dict[str, str] = {}   # by name (fragile: mutmut renumbers when the code changes); prefer EQUIVALENT_LINES
 
 #: (original line, mutated line) -> why equivalent: reviewed line by line, robust to mutmut's renumbering.
 _FORCED = "forced = np.any(np.abs(f_ext) > 0, axis=-1) | np.any(np.abs(terms.w) > 0, axis=-1)"
@@ -101,6 +83,29 @@ EQUIVALENT_LINES: dict[tuple[str, str], str] = {
      "X = np.linalg.solve(np.eye(H.shape[-2]) - H @ G, complex_response(H, f_ext + F_w)[..., None])[..., 0]"): _SQUARE,
     ("b = np.stack([np.zeros(n_el), -speed * np.ones(n_el)], axis=1)",
      "b = np.stack([np.zeros(n_el), -speed / np.ones(n_el)], axis=1)"): "x / 1 == x * 1 exactly",
+    # controller
+    ("if np.all(jumps <= step):", "if np.all(None):"): "skips the no-limit shortcut: the marching path then "
+        "returns the same periodic solution (the shortcut is a speed-up)",
+    ("if np.all(jumps <= step):", "if np.all(jumps < step):"): "a jump exactly equal to the step: clipping by the "
+        "step or following the lag gives the same value",
+    ("yl, d = row.tolist(), float(row[-1])", "yl, d = row.tolist(), float(row[+1])"): "another start value of the "
+        "periodic march: where the limiter catches up with the lag within the period (every case where the "
+        "periodic solution is unique) it is reached whatever the start; only the passes differ",
+    ("yl, d = row.tolist(), float(row[-1])", "yl, d = row.tolist(), float(row[-2])"): "as row[+1]: another start "
+        "value of the periodic march",
+    ("if mismatch <= tol:", "if mismatch < tol:"): "a mismatch exactly equal to tol (1e-12 rad): measure zero",
+    ("if yk - d > step:", "if yk - d >= step:"): "yk - d == step: d + step equals yk, the same value",
+    ("elif d - yk > step:", "elif d - yk >= step:"): "d - yk == step: d - step equals yk, the same value",
+    ("spectrum = np.zeros(u.shape[:-1] + (n * q // 2 + 1,), dtype=complex)",
+     "spectrum = np.zeros(u.shape[:-1] + (n * q // 2 - 1,), dtype=complex)"): "the fine spectrum's bins past the "
+        "coarse n // 2 + 1 hold only zeros: irfft pads or truncates zeros, the same signal",
+    ("spectrum = np.zeros(u.shape[:-1] + (n * q // 2 + 1,), dtype=complex)",
+     "spectrum = np.zeros(u.shape[:-1] + (n * q // 3 + 1,), dtype=complex)"): "as n q // 2 - 1 (n q // 3 + 1 >= "
+        "n // 2 + 1 for every q >= 2): only zero bins differ",
+    ("spectrum = np.zeros(u.shape[:-1] + (n * q // 2 + 1,), dtype=complex)",
+     "spectrum = np.zeros(u.shape[:-1] + (n * q // 2 + 2,), dtype=complex)"): "one more zero bin, truncated by irfft",
+    ("y = lfilter([1.0], [1.0, -a], b * (c + shifted), axis=-1)",
+     "y = lfilter([1.0], [1.0, -a], b * (c + shifted), )"): "lfilter's default axis is -1",
     # forces
     ("arr = np.array(arr, copy=True)", "arr = np.array(arr, )"): "np.array copies by default",
     ("arr.flags.writeable = False", "arr.flags.writeable = None"): "numpy takes None as False for a flag",
