@@ -299,13 +299,16 @@ def test_linearization_scale_passes_every_option_on(method):
     loose = eqlin.solve(coeffs, GRID, f_ext, el, waves, 0.0, tol=1e-2, **kw)
     assert loose.iterations < res.iterations and loose.residuals[-1] < 1e-2
     assert eqlin.solve(coeffs, GRID, f_ext, el, waves, 0.0, relaxation=0.0, **kw).iterations == 2
-    with pytest.raises(RuntimeError, match=r"did not converge to tol=1e-13 in 2 iterations"):
+    # the message names the change of the last iteration allowed: the second entry of the converged run's history
+    with pytest.raises(RuntimeError, match=rf"^equivalent linearization \({method}\) did not converge to tol=1e-13 in "
+                                           rf"2 iterations \(last change {res.residuals[1]:.3e}\)$"):
         eqlin.solve(coeffs, GRID, f_ext, el, waves, 0.0, tol=1e-13, max_iter=2, **kw)
 
 
 def test_refusals_name_the_problem_and_the_way_out():
     coeffs, f_ext, model, _ = viscous_model(10.0)
-    with pytest.raises(eqlin.ControllerNotSupported, match=r"cannot take the fin controller .*use nfd or timedomain$"):
+    with pytest.raises(eqlin.ControllerNotSupported, match=r"^equivalent linearization cannot take the fin controller \(clip, lag and rate limit\): as in the report, "
+                             r"scenario 2 is not solved with the linear program; use nfd or timedomain$"):
         eqlin.solve(coeffs, GRID, f_ext, model.elements, model.waves, model.speed, controller=FinController())
     H3 = np.tile(np.eye(3, dtype=complex), (GRID.n_bins, 1, 1))
     with pytest.raises(ValueError, match=r"^the viscous elements act in heave and pitch: the system must have 2 DOFs$"):
