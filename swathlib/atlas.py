@@ -213,6 +213,9 @@ def _stats(a: xr.DataArray) -> xr.DataArray:
     return xr.concat(parts, dim="statistic").assign_coords(statistic=list(STATISTICS))
 
 
+# The atlas's own names and units. Not io.VARIABLES: several of its variables share a name with a
+# per-realisation quantity there (discrepancy, heave_resonance_omega, report_discrepancy) but hold seed statistics
+# over a map, and say so in their long names; io.VARIABLES keeps one meaning per name for the scenario files.
 _META = {
     "h13": ("significant wave height H1/3", "m"),
     "speed_knots": ("forward speed, head seas", "knot"),
