@@ -37,10 +37,10 @@ MUTMUT = Path(sys.executable).with_name("mutmut")
 #: module -> the tests that cover it (fast: a few seconds each). Priority order.
 SUBSETS = {
     "forces": ["test_forces_elements.py", "test_forces_model.py", "test_reference_forces.py",
-               "test_timedomain_forces.py", "test_mutants_forces.py",
+               "test_timedomain_forces.py", "test_mutants_forces.py", "test_forces_messages.py",
                "test_mutants_eqlin.py"],   # eqlin's batches reach forces.orbital_velocity_spectrum
     "controller": ["test_controller_lag.py", "test_controller_periodic.py", "test_report_numbers.py",
-                   "test_reference_controller.py"],
+                   "test_reference_controller.py", "test_controller_messages.py"],
     "eqlin": ["test_eqlin_describing_function.py", "test_reference_eqlin_constants.py", "test_discrepancy_scale.py",
               "test_mutants_eqlin.py"],
     "seaway": ["test_seaway_spectrum.py", "test_reference_seaway.py", "test_consistency_with_appendix_a.py", "test_reference_forces.py",
