@@ -123,6 +123,16 @@ def test_complex_response_batched_and_non_square(d):
                                rtol=1e-12, atol=1e-12)
 
 
+@pytest.mark.parametrize("b, n, d", [(2, 3, 2), (3, 2, 3), (4, 1, 3), (1, 3, 4)])
+def test_complex_response_few_bins(b, n, d):
+    """Fewer bins than 5 and than or other than d (the column loop must run over the DOFs, not the bins)."""
+    rng = np.random.default_rng(10 * n + d)
+    H = rng.normal(size=(n, d, d)) + 1j * rng.normal(size=(n, d, d))
+    F = rng.normal(size=(b, n, d)) + 1j * rng.normal(size=(b, n, d))
+    np.testing.assert_allclose(linear.complex_response(H, F), _einsum_response(H[None], F), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(linear.complex_response(H, F[0]), _einsum_response(H, F[0]), rtol=1e-12, atol=1e-12)
+
+
 def test_complex_response_of_a_coupled_pair_written_out():
     H = _cramer(_z2(+1.0))
     F = np.array([[1.0 + 2j, -0.5j]] * N)
