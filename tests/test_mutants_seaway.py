@@ -28,10 +28,11 @@ def _wave_omega(we, knots, beta_deg):
 
 
 @pytest.mark.parametrize("we, d, h13", [([0.4, 0.9, 1.4], 0.5, 3.0), ([0.3], 0.4, 3.0), ([1.0, 1.001], 0.001, 3.0),
-                                       ([0.6], 0.6, 0.3)])
+                                       ([0.6], 0.6, 0.3), ([4.2], 6.5, 5.0)])
 def test_band_variance_is_the_closed_form_integral_at_zero_speed(we, d, h13):
     """To 1e-11: the quadrature is relative (epsrel 1e-10, no absolute floor), also for a band holding
-    1e-26 m^2 (h13 = 0.3 m below 0.9 rad/s), where an absolute floor would stop at 1e-9."""
+    1e-26 m^2 (h13 = 0.3 m below 0.9 rad/s), where an absolute floor would stop at 1e-9. The wide band
+    0.95-7.45 rad/s at h13 = 5 m is one where quad's default epsrel (1.5e-8) stops 1.5e-8 off."""
     we = np.asarray(we)
     ref = _band(np.maximum(we - d / 2, 0.0), we + d / 2, h13)
     np.testing.assert_allclose(seaway.band_variance(we, d, h13), ref, rtol=1e-11)
