@@ -299,10 +299,12 @@ def test_linearization_scale_passes_every_option_on(method):
     loose = eqlin.solve(coeffs, GRID, f_ext, el, waves, 0.0, tol=1e-2, **kw)
     assert loose.iterations < res.iterations and loose.residuals[-1] < 1e-2
     assert eqlin.solve(coeffs, GRID, f_ext, el, waves, 0.0, relaxation=0.0, **kw).iterations == 2
-    # the message names the change of the last iteration allowed: the second entry of the converged run's history
+    # the message names the change of the last iteration allowed: the third entry of the converged run's history
+    # (three, so that neither the second nor the last-but-one entry can stand in for it)
+    assert len({f"{r:.3e}" for r in res.residuals[1:3]}) == 2
     with pytest.raises(RuntimeError, match=rf"^equivalent linearization \({method}\) did not converge to tol=1e-13 in "
-                                           rf"2 iterations \(last change {res.residuals[1]:.3e}\)$"):
-        eqlin.solve(coeffs, GRID, f_ext, el, waves, 0.0, tol=1e-13, max_iter=2, **kw)
+                                           rf"3 iterations \(last change {res.residuals[2]:.3e}\)$"):
+        eqlin.solve(coeffs, GRID, f_ext, el, waves, 0.0, tol=1e-13, max_iter=3, **kw)
 
 
 def test_refusals_name_the_problem_and_the_way_out():
