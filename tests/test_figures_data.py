@@ -57,7 +57,8 @@ def test_units_read_from_labels():
 
 
 def test_nfd_spectrum_heave_in_m_and_pitch_in_deg(synthetic10):
-    """Chapter 7's spectrum: the grey line of each panel is |X_k| at every bin up to omega_max, in the label's unit."""
+    """Chapter 7's spectrum: the grey line of each panel is |X_k| at every bin up to omega_max, and every class's
+    markers are |X_k| at their own bins, in the label's unit."""
     p, r = synthetic10
     omega_max = 4.0
     fig = plots.nfd_spectrum(p, r, omega_max=omega_max)
@@ -66,6 +67,10 @@ def test_nfd_spectrum_heave_in_m_and_pitch_in_deg(synthetic10):
         line = ax.lines[0]
         np.testing.assert_allclose(line.get_xdata(), GRID.omega[keep])
         np.testing.assert_allclose(line.get_ydata(), np.abs(r.X[keep, j]) * scale_of(ax), rtol=1e-12)
+        assert len(ax.lines) == 5                       # the grey line and four bin classes
+        for markers in ax.lines[1:]:
+            k = np.rint(np.asarray(markers.get_xdata()) / GRID.d_omega).astype(int)
+            np.testing.assert_allclose(markers.get_ydata(), np.abs(r.X[k, j]) * scale_of(ax), rtol=1e-12)
     assert unit_of(fig.axes[1].get_ylabel()) == "deg"
 
 

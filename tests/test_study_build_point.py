@@ -70,3 +70,15 @@ def test_nfd_heave_at_5_kn_between_0_and_10_kn():
         a[s] = float(study.significant_amplitude(r.X)[0])
     lo, hi = min(a[0.0], a[10.0]), max(a[0.0], a[10.0])
     assert 0.7 * lo <= a[5.0] <= 1.3 * hi, a
+
+
+@pytest.mark.parametrize("speed", [0.0, 5.0, 15.0, 20.0])
+def test_wave_bins_are_the_documented_table_frequencies(speed):
+    """study.EXCITATION: the encounter frequencies of Appendix A's 0 kn table at 0 kn and of its 10 kn table at
+    every other speed (the 10 kn table's 20 frequencies; the 0 kn table's are another set)."""
+    p = study.build_point(speed)
+    om = p.grid.omega[np.abs(p.wave) > 0]
+    table = report.appendix_a(0.0 if speed == 0 else 10.0).omega_e.values
+    other = report.appendix_a(10.0 if speed == 0 else 0.0).omega_e.values
+    np.testing.assert_allclose(om, np.sort(table), rtol=1e-9)
+    assert om.size != other.size or not np.allclose(om, np.sort(other))
