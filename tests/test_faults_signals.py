@@ -12,9 +12,13 @@ import xarray as xr
 from swathlib import io
 
 CHILD = textwrap.dedent("""
-    import os, sys, threading
+    import os, signal, sys, threading
     import numpy as np, xarray as xr
     from swathlib import io
+
+    # a process started in the background without job control inherits SIGINT ignored (POSIX), and Python then
+    # installs no KeyboardInterrupt handler; a user's Ctrl-C meets Python's default handler, so restore it
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
     target, where = sys.argv[1], sys.argv[2]
     block = threading.Event()
