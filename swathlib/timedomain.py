@@ -616,6 +616,8 @@ class _Run:
 def _periodicity(xg, g, n):
     """Per DOF ``max|w1 - w0| / max|w1|`` of the last two periods ending at sample g; max over DOFs."""
     w1, w0 = xg[g - n + 1:g + 1], xg[g - 2 * n + 1:g - n + 1]
+    if not (np.all(np.isfinite(w1)) and np.all(np.isfinite(w0))):
+        return float("nan")      # a motion that blew up (NaN compares as periodic below): march raises
     scale = np.max(np.abs(w1), axis=0)
     diff = np.max(np.abs(w1 - w0), axis=0)
     with np.errstate(invalid="ignore", divide="ignore"):

@@ -1,0 +1,359 @@
+"""The time domain's bookkeeping, checks and helpers against analytic cases (mutation survivors of timedomain).
+
+Systems used, each with a closed-form answer:
+
+* a 1-DOF oscillator ``x'' + c x' + x = F(t)`` with constant coefficients on a 32-sample grid (d_omega 0.25):
+  its radiation memory is pure lag-0 damping (``K_0 = c / h``, no energy at long lags), its steady state is
+  ``X = F / (1 - omega^2 + i c omega)``;
+* a radiation memory built as a short causal FIR ``K_j`` (its transform gives ``A = A0 + Im K^ / omega``,
+  ``B = Re K^`` on the bins) with a different A at the Nyquist bin: the least-squares A_inf must recover A0
+  exactly, the highest-bin choice must return the Nyquist A;
+* hand-made kernels, periodic signals and amplitude tables for decay_time, anticausal_fraction,
+  _periodicity and agreement.
+
+Tolerances are round-off (1e-12 relative) except where stated.
+"""
+import warnings
+
+import numpy as np
+import pytest
+
+from swathlib import forces, linear, timedomain
+from swathlib.constants import KNOT
+from swathlib.controller import FinController
+from swathlib.spectral import FrequencyGrid
+from test_timedomain_synthetic import GRID, coefficients, elements, seaway
+
+SMALL = FrequencyGrid(0.25, 32)       # period 25.13 s, dt 0.785 s, Nyquist 4 rad/s
+
+
+def oscillator(c=0.1):
+    """(coeffs, f_ext, X exact) of x'' + c x' + x = Re[0.2i e^(i 0.5 t) + 0.3 e^(i t)]."""
+    n = SMALL.n_bins
+    co = linear.Coefficients(SMALL.omega, np.eye(1), np.zeros((n, 1, 1)), np.full((n, 1, 1), c), np.eye(1))
+    f = np.zeros((n, 1), complex)
+    f[2, 0], f[4, 0] = 0.2j, 0.3
+    return co, f, (f[:, 0] / (1.0 - SMALL.omega ** 2 + 1j * c * SMALL.omega))[:, None]
+
+
+# --- the settings written with the result --------------------------------------------------------------
+
+def test_settings_are_the_stated_values():
+    co, f, X = oscillator()
+    r = timedomain.simulate(co, SMALL, f, tol=1e-3)
+    n = SMALL.n_time
+    g = round(r.periods * n) - 1                        # the last grid sample of the last period
+    assert r.settings == {"integrator": "rk4", "dt": SMALL.dt, "h": SMALL.dt, "substeps": 1, "tol": 1e-3,
+                          "ramp_periods": 0.25, "check_every": n // 16, "max_periods": 40,
+                          "added_mass_inf": "highest", "n_steps": g, "controller": False, "fin_hold": "none",
+                          "kernel_anticausal_fraction": 0.0}
+    # checks every n/16 samples from the end of two ramp-free periods (ramp: ceil(0.25 n) samples) on
+    first = int(np.ceil(0.25 * n)) + 2 * n - 1
+    assert (g - first) % (n // 16) == 0 and r.periodicity.size == (g - first) // (n // 16) + 1
+    assert r.periodicity[-1] < 1e-3 and np.all(r.periodicity[:-1] >= 1e-3)
+    assert r.kernel.K.shape == (n, 1, 1)
+    np.testing.assert_allclose(r.kernel.K[:, 0, 0], np.r_[0.1 / SMALL.dt, np.zeros(n - 1)], atol=1e-12)
+    np.testing.assert_allclose(r.t, SMALL.t)
+    assert r.fin_order is None and r.fin_angle is None
+
+
+def test_settings_of_a_substepped_run_with_given_options():
+    co, f, X = oscillator()
+    r = timedomain.simulate(co, SMALL, f, substeps=2, tol=1e-4, max_periods=30, ramp=1.0, check_every=5,
+                            added_mass_inf=np.zeros((1, 1)), progress=False)
+    n = SMALL.n_time
+    g = round(r.periods * n) - 1
+    s = r.settings
+    assert (s["substeps"], s["h"], s["dt"], s["tol"], s["max_periods"], s["ramp_periods"], s["check_every"]) \
+        == (2, SMALL.dt / 2, SMALL.dt, 1e-4, 30, 1.0, 5)
+    assert s["added_mass_inf"] == "given" and s["n_steps"] == 2 * g
+    assert (g - (n + 2 * n - 1)) % 5 == 0                # ramp of one period, checks every 5 samples
+    assert timedomain.agreement(r.X, X)["max_amplitude_rel_diff"] < 0.01   # RK4 at h = dt/2 (measured 3e-3)
+    lstsq = timedomain.simulate(co, SMALL, f, substeps=2, tol=1e-2, added_mass_inf="lstsq")
+    assert lstsq.settings["added_mass_inf"] == "lstsq"
+
+
+def test_the_last_period_is_on_the_grid_times_and_its_spectrum():
+    """x is the last simulated period mapped onto the grid's times; X is its transform, v its velocity."""
+    co, f, X = oscillator(c=0.5)
+    r = timedomain.simulate(co, SMALL, f, substeps=4, tol=1e-9, max_periods=60)
+    x_exact = np.real(X[:, 0] @ np.exp(1j * SMALL.omega[:, None] * SMALL.t[None, :]))
+    v_exact = np.real((1j * SMALL.omega * X[:, 0]) @ np.exp(1j * SMALL.omega[:, None] * SMALL.t[None, :]))
+    # RK4 at h = dt/4 on a well damped oscillator: 1e-4 of the peak (measured 2e-5)
+    np.testing.assert_allclose(r.x[0], x_exact, atol=1e-4 * np.abs(x_exact).max())
+    np.testing.assert_allclose(r.v[0], v_exact, atol=1e-4 * np.abs(v_exact).max())
+    np.testing.assert_allclose(r.X, X, atol=1e-4 * np.abs(X).max())
+    assert r.x.shape == (1, SMALL.n_time) and r.X.shape == (SMALL.n_bins, 1)
+
+
+# --- A_inf ------------------------------------------------------------------------------------------------
+
+def _fir_coefficients(delta=0.0, noise=0.0):
+    """A, B of a causal FIR memory K_j (j h, j < 40, on GRID) plus A0; A at Nyquist off by delta.
+    With noise, a seeded random part at every lag (a memory that does not decay)."""
+    n, h = GRID.n_time, GRID.dt
+    j = np.arange(n)
+    K = np.zeros((n, 2, 2))
+    decay = np.where(j < 40, np.exp(-0.15 * j) * np.cos(0.7 * j), 0.0)
+    decay = decay + noise * np.random.default_rng(5).normal(size=n)
+    K[:, 0, 0], K[:, 1, 1], K[:, 0, 1] = 3e5 * decay, 8e7 * decay, 1e6 * decay
+    K[:, 1, 0] = K[:, 0, 1]
+    w = GRID.omega
+    k_hat = h * np.einsum("kj,jab->kab", np.exp(-1j * w[:, None] * j[None, :] * h), K)
+    A0 = np.array([[1.4e6, -2.0e6], [-2.0e6, 4.0e8]])
+    A = A0 + np.where(w[:, None, None] > 0, k_hat.imag / np.where(w > 0, w, 1.0)[:, None, None], 0.0)
+    A[-1] = A0 + delta
+    c = linear.Coefficients(w, np.diag([2.9e6, 7.4e8]), A, k_hat.real, np.diag([3e6, 9e8]))
+    return c, A0, K
+
+
+def test_least_squares_added_mass_recovers_the_causal_value():
+    c, A0, K = _fir_coefficients(delta=np.array([[3e4, -5e4], [-5e4, 2e6]]))
+    k = timedomain.radiation_kernel(c, added_mass_inf="lstsq")
+    np.testing.assert_allclose(k.added_mass_inf, A0, rtol=1e-9)
+    np.testing.assert_allclose(k.K, K, atol=1e-9 * np.abs(K).max())
+    high = timedomain.radiation_kernel(c, added_mass_inf="highest")
+    np.testing.assert_array_equal(high.added_mass_inf, c.added_mass[-1])
+    given = timedomain.radiation_kernel(c, added_mass_inf=A0.tolist())
+    np.testing.assert_array_equal(given.added_mass_inf, A0)
+    np.testing.assert_allclose(given.K, K, atol=1e-9 * np.abs(K).max())
+
+
+def test_least_squares_added_mass_minimises_the_kernel_between_a_quarter_and_three_quarters():
+    """The kernel is affine in A_inf: at the minimiser its lags [T/4, 3T/4) are orthogonal to the
+    change of the kernel with each entry of A_inf (for coefficients whose kernel does not decay)."""
+    c, A0, _ = _fir_coefficients(noise=0.05)
+    k = timedomain.radiation_kernel(c, added_mass_inf="lstsq")
+    n = GRID.n_time
+    win = slice(n // 4, 3 * n // 4)
+    for a in range(2):
+        for b in range(2):
+            e = np.zeros((2, 2))
+            e[a, b] = 1.0
+            dk = timedomain.radiation_kernel(c, added_mass_inf=k.added_mass_inf + e * 1e6).K - k.K
+            inner = np.dot(dk[win, a, b], k.K[win, a, b])
+            assert abs(inner) < 1e-9 * np.linalg.norm(dk[win, a, b]) * np.linalg.norm(k.K[:, a, b])
+    # and it is neither the highest-bin value nor A0 here
+    assert np.abs(k.added_mass_inf - c.added_mass[-1]).max() > 1e-6 * np.abs(c.added_mass[-1]).max()
+    assert np.abs(k.added_mass_inf - A0).max() > 1e-6 * np.abs(A0).max()
+
+
+@pytest.mark.parametrize("bad", [np.ones(3), np.full((2, 2), np.nan), "HIGHEST"])
+def test_a_bad_added_mass_inf_is_refused_with_the_choices(bad):
+    msg = r"^added_mass_inf must be 'highest', 'lstsq' or a finite \(2, 2\) matrix$"
+    with pytest.raises(ValueError, match=msg if not isinstance(bad, str) else "could not convert|" + msg[1:]):
+        timedomain.radiation_kernel(coefficients(), added_mass_inf=bad)
+
+
+# --- the kernel's helpers ---------------------------------------------------------------------------------
+
+def test_added_mass_at_zero_frequency_is_a_inf_without_warnings():
+    c = coefficients()
+    k = timedomain.radiation_kernel(c, 2)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        A, B = k.added_mass_and_damping([0.0, GRID.omega[7]])
+    np.testing.assert_array_equal(A[0], k.added_mass_inf)
+    np.testing.assert_allclose(B[0], c.damping[0], atol=1e-10 * np.abs(c.damping).max())
+    np.testing.assert_allclose(A[1], c.added_mass[7], rtol=1e-10)
+    np.testing.assert_allclose(k.frequency_response(GRID.omega[7])[0],
+                               c.damping[7] + 1j * GRID.omega[7] * (c.added_mass[7] - k.added_mass_inf),
+                               atol=1e-10 * np.abs(c.damping).max())
+
+
+def _hand_kernel(values, h=0.5):
+    """A 1x1 RadiationKernel with the given samples K_j."""
+    K = np.asarray(values, float)[:, None, None]
+    n = K.shape[0]
+    return timedomain.RadiationKernel(np.arange(n // 2 + 1) * 2 * np.pi / (n * h), np.zeros((n // 2 + 1, 1, 1)),
+                                      np.zeros((1, 1)), h, K, 1)
+
+
+def test_decay_time_is_the_lag_after_the_last_sample_above_the_fraction():
+    K = np.zeros(60)
+    K[0], K[10], K[25], K[40] = 1.0, -0.01, 0.002, 0.5   # lag 40 is in the second half: not looked at
+    k = _hand_kernel(K)
+    assert k.decay_time(1e-3) == 26 * 0.5               # the sample after lag 25
+    assert k.decay_time() == 26 * 0.5                   # default fraction 1e-3
+    assert k.decay_time(0.005) == 11 * 0.5
+    assert k.decay_time(0.5) == 0.5
+    assert _hand_kernel(np.zeros(60)).decay_time() == 0.0
+    np.testing.assert_allclose(k.t, np.arange(60) * 0.5)
+
+
+def test_anticausal_fraction_is_the_energy_in_the_second_half():
+    K = np.zeros((8, 2, 2))
+    K[0, 0, 0], K[3, 0, 0], K[4, 0, 0], K[7, 0, 0] = 1.0, 1.0, 2.0, 1.0
+    K[5, 1, 1] = 3.0
+    k = timedomain.RadiationKernel(np.arange(5.0), np.zeros((5, 2, 2)), np.zeros((2, 2)), 0.5, K, 1)
+    np.testing.assert_allclose(k.anticausal_fraction(), [[5.0 / 7.0, 0.0], [0.0, 1.0]], rtol=1e-15)
+
+
+def test_classical_retardation_function_of_a_constant_damping():
+    """B constant up to Nyquist: (2/pi) int_0^W B cos(w t) dw by the trapezoidal rule on the bins."""
+    n, dw = 16, 0.5
+    omega = np.arange(n // 2 + 1) * dw
+    k_hat = np.full((omega.size, 1, 1), 2.0 + 0j)
+    k = timedomain.RadiationKernel(omega, k_hat, np.zeros((1, 1)), 1.0, np.zeros((n, 1, 1)), 1)
+    t = np.array([0.0, 0.3, 1.7])
+    trap = np.array([(np.sum(np.cos(omega * s)) - 0.5 * (1 + np.cos(omega[-1] * s))) * dw for s in t])
+    np.testing.assert_allclose(k.classical(t)[:, 0, 0], 2.0 * 2.0 / np.pi * trap, rtol=1e-12)
+    np.testing.assert_allclose(k.classical(0.0)[0, 0, 0], 2.0 * 2.0 / np.pi * omega[-1], rtol=1e-12)
+
+
+# --- helpers of the march ---------------------------------------------------------------------------------
+
+def test_half_cosine_ramp_values():
+    t = np.array([-1.0, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0])
+    np.testing.assert_allclose(timedomain.half_cosine_ramp(t, 4.0),
+                               [0.0, 0.0, (1 - np.cos(np.pi / 4)) / 2, 0.5, (1 - np.cos(3 * np.pi / 4)) / 2, 1.0,
+                                1.0], atol=1e-15)
+    np.testing.assert_array_equal(timedomain.half_cosine_ramp([0, 1], 0.0), [1.0, 1.0])
+    np.testing.assert_array_equal(timedomain.half_cosine_ramp([0, 1], -1.0), [1.0, 1.0])
+    assert timedomain.half_cosine_ramp(np.array([1, 2]), 4).dtype == float
+
+
+def test_periodicity_measure_of_two_known_periods():
+    n = 8
+    xg = np.zeros((3 * n + 1, 2))
+    t = np.arange(3 * n + 1)
+    xg[:, 0] = np.sin(2 * np.pi * t / n) * np.where(t >= n + 1, 2.0, 1.0)    # last period twice the one before
+    xg[:, 1] = np.cos(2 * np.pi * t / n) * 3.0
+    xg[n + 1 + 2, 1] += 0.3                                                  # one sample off in the last period
+    g = 2 * n
+    # heave: max|2 s - s| / max|2 s| = 1/2; pitch 0.3 / 3 (the peak 3 is elsewhere)
+    assert timedomain._periodicity(xg, g, n) == pytest.approx(0.5, rel=1e-12)
+    xg[:, 0] = 0.0
+    assert timedomain._periodicity(xg, g, n) == pytest.approx(0.3 / 3.0, rel=1e-12)
+    xg[:, 1] = 0.0
+    assert timedomain._periodicity(xg, g, n) == 0.0                          # at rest: periodic
+    xg[3, 0] = 1.0                                                           # moved before, at rest now
+    assert timedomain._periodicity(xg, g, n) == np.inf
+    xg[n + 4, 1] = np.nan                                                    # blown up: not periodic
+    assert np.isnan(timedomain._periodicity(xg, g, n))
+    xg[n + 4, 1], xg[4, 1] = 0.0, np.inf
+    assert np.isnan(timedomain._periodicity(xg, g, n))
+
+
+def test_agreement_of_known_amplitudes_and_phases():
+    X_ref = np.array([[0, 0], [1.0, 10.0], [0.5, 0.2], [0.01, 0.4], [0.04, 5.0]], complex)
+    X = X_ref * np.array([[1, 1], [1.1, 1.0], [np.exp(0.2j), 0.9], [5.0, 1.0], [1.0, np.exp(-0.3j)]])
+    wave = np.array([0, 1.0, 0, 0, 0.5])
+    out = timedomain.agreement(X, X_ref, wave)
+    # compared: |X_ref| > 5 % of the DOF's peak: heave bins 1, 2 (0.04 is not above 0.05); pitch bins 1, 4
+    assert out["bins_compared"] == [2, 2]
+    assert out["max_amplitude_rel_diff"] == pytest.approx(0.1, rel=1e-12)
+    assert out["max_phase_diff"] == pytest.approx(0.3, rel=1e-12)             # at the wave bins 1 and 4
+    wide = timedomain.agreement(X, X_ref, threshold=0.001)
+    assert wide["bins_compared"] == [4, 4] and wide["max_amplitude_rel_diff"] == pytest.approx(4.0)
+    assert np.isnan(wide["max_phase_diff"])
+    none = timedomain.agreement(X, X_ref, threshold=2.0)
+    assert none["bins_compared"] == [0, 0] and none["max_amplitude_rel_diff"] == 0.0
+
+
+def test_to_dataset_names_units_and_attributes():
+    n = 8
+    res = timedomain.TimeDomainResult(
+        np.arange(n // 2 + 1) * 0.5, np.ones((n // 2 + 1, 2), complex), np.arange(n) * 0.1,
+        np.zeros((2, n)), np.zeros((2, n)), np.full(n, 0.1), np.full(n, 0.2), np.array([0.5, 1e-5]), 3.25,
+        {"integrator": "rk4", "controller": True, "substeps": 3, "tol": 1e-4, "fin_hold": "linear"}, 1.5,
+        kernel=None)
+    ds = res.to_dataset(["heave", "pitch"], ["m", "rad"])
+    assert list(ds.dof.values) == ["heave", "pitch"]
+    assert ds.amplitude.attrs["units"] == "heave: m, pitch: rad"
+    assert ds.periodicity.dims == ("check",)
+    assert ds.periodicity.attrs == {"units": "1", "long_name":
+                                    "max over DOFs of max|x_p - x_(p-1)| / max|x_p| over the last two periods"}
+    np.testing.assert_array_equal(ds.periodicity, [0.5, 1e-5])
+    assert ds.fin_order.attrs == {"units": "rad", "long_name": "fin order delta_ORD"}
+    assert ds.fin_angle.attrs == {"units": "rad", "long_name": "fin angle delta, trailing edge up positive"}
+    assert ds.fin_order.dims == ("time",) and ds.fin_angle.dims == ("time",)
+    np.testing.assert_array_equal(ds.fin_order, 0.1)
+    np.testing.assert_array_equal(ds.fin_angle, 0.2)
+    assert ds.attrs["method"] == "time_domain" and ds.attrs["periods_simulated"] == 3.25
+    assert ds.attrs["solve_seconds"] == 1.5 and ds.attrs["n_time"] == n
+    assert ds.attrs["controller"] == 1 and type(ds.attrs["controller"]) is int
+    assert (ds.attrs["integrator"], ds.attrs["substeps"], ds.attrs["tol"], ds.attrs["fin_hold"]) == \
+        ("rk4", 3, 1e-4, "linear")
+    plain = timedomain.TimeDomainResult(res.omega, res.X, res.t, res.x, res.v, None, None, res.periodicity, 3.25,
+                                        {"controller": False}, 1.5, kernel=None).to_dataset()
+    assert list(plain.dof.values) == ["dof0", "dof1"] and "fin_angle" not in plain and "fin_order" not in plain
+    assert plain.attrs["controller"] == 0 and type(plain.attrs["controller"]) is int
+
+
+# --- errors the user sees -----------------------------------------------------------------------------------
+
+def test_not_periodic_error_message_and_fields():
+    err = timedomain.NotPeriodicError(3, 0.25, 1e-4)
+    assert str(err) == ("time-domain response not periodic to tol=0.0001 after 3.00 periods (last "
+                        "period-to-period difference 2.500e-01); raise max_periods or tol, or check the damping "
+                        "of the system")
+    assert (err.periods, err.measure, err.tol) == (3.0, 0.25, 1e-4) and type(err.periods) is float
+    co, f, _ = oscillator(c=0.01)
+    with pytest.raises(timedomain.NotPeriodicError) as info:
+        timedomain.simulate(co, SMALL, f, tol=1e-9, max_periods=4)
+    assert info.value.periods == 4.0 and info.value.tol == 1e-9 and 1e-9 < info.value.measure < 1.0
+
+
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")
+def test_a_motion_that_blows_up_stops_with_not_periodic_before_max_periods():
+    """An unstable force (negative damping, x^3 with a huge gain): the motion overflows to inf and NaN
+    within the first periods; the run must raise, not return the NaN period as periodic (it did)."""
+    co, f, _ = oscillator()
+    with pytest.raises(timedomain.NotPeriodicError, match="not periodic") as info:
+        timedomain.simulate(co, SMALL, f, force=lambda t, x, v: 1e150 * x ** 3 + 2.0 * v, tol=1e-6,
+                            max_periods=200)
+    # raised at the first check, grid sample ceil(0.25 n) + 2 n - 1
+    assert info.value.periods == (int(np.ceil(0.25 * 32)) + 2 * 32 - 1) / 32 and np.isnan(info.value.measure)
+
+
+def test_input_checks_name_the_field_and_the_fix():
+    co, f, _ = oscillator()
+    with pytest.raises(TypeError, match=r"^coeffs must be swathlib\.linear\.Coefficients \(A, B on the FFT bins\): "
+                       r"the time domain needs A\(omega\) and B\(omega\), not only the receptance$"):
+        timedomain.simulate(linear.receptance(co), SMALL, f)
+    other = FrequencyGrid(0.25, 64)
+    with pytest.raises(ValueError, match=r"^coeffs\.omega must be the 33 bins of the grid \(d_omega = 0\.25\)$"):
+        timedomain.simulate(co, other, f)
+    with pytest.raises(ValueError, match=r"^coeffs\.omega must be the 17 bins of the grid \(d_omega = 0\.26\)$"):
+        timedomain.simulate(co, FrequencyGrid(0.26, 32), f)
+    with pytest.raises(ValueError, match=r"^f_ext must have shape \(17, 1\) \(one realisation\), got \(17,\)$"):
+        timedomain.simulate(co, SMALL, f[:, 0])
+    with pytest.raises(ValueError, match=r"^substeps must be a positive integer, got 1\.5$"):
+        timedomain.simulate(co, SMALL, f, substeps=1.5)
+    with pytest.raises(ValueError, match=r"^substeps must be a positive integer, got 0$"):
+        timedomain.simulate(co, SMALL, f, substeps=0)
+    with pytest.raises(ValueError, match=r"^substeps must be a positive integer, got 0\.5$"):
+        timedomain.radiation_kernel(co, 0.5)
+    with pytest.raises(ValueError, match=r"^substeps must be a positive integer, got 0$"):
+        timedomain.radiation_kernel(co, 0)
+    with pytest.raises(ValueError, match=r"^fin_hold must be 'linear' or 'zoh', got 'hold'$"):
+        timedomain.simulate(co, SMALL, f, fin_hold="hold")
+    # integer amplitudes are forcing like any other
+    fi = np.zeros((SMALL.n_bins, 1), int)
+    fi[4, 0] = 1
+    r = timedomain.simulate(co, SMALL, fi, tol=1e-2)
+    assert r.X.dtype == complex and abs(r.X[4, 0]) > 0
+
+
+def test_viscous_input_checks():
+    waves, f_ext, _ = seaway(10.0)
+    c = coefficients()
+    ctrl = forces.ViscousForces(elements(), waves, 10 * KNOT, GRID.t, controller=FinController())
+    with pytest.raises(ValueError, match=r"^with the fin controller substeps must be a multiple of 3: the controller "
+                       r"samples every dt/3 = 0\.09625 s, as in the NFD solver$"):
+        timedomain.simulate(c, GRID, f_ext, viscous=ctrl, substeps=4)
+    one = linear.Coefficients(c.omega, c.inertia[:1, :1], c.added_mass[:, :1, :1], c.damping[:, :1, :1],
+                              c.stiffness[:1, :1])
+    plain = forces.ViscousForces(elements(), waves, 10 * KNOT, GRID.t)
+    with pytest.raises(ValueError, match=r"^the viscous forces act in heave and pitch: coeffs must have 2 DOFs$"):
+        timedomain.simulate(one, GRID, f_ext[:, :1], viscous=plain)
+    delta = forces.ViscousForces(elements(), waves, 10 * KNOT, GRID.t, delta=np.zeros((4, GRID.n_time)))
+    with pytest.raises(ValueError, match=r"^a prescribed fin deflection is not supported in the time domain: give "
+                       r"the controller instead$"):
+        timedomain.simulate(c, GRID, f_ext, viscous=delta)
+    batch = forces.Waves(waves.amplitude, waves.wave_omega, waves.omega_e, np.stack([waves.phase, waves.phase]))
+    two = forces.ViscousForces(elements(), batch, 10 * KNOT, GRID.t)
+    with pytest.raises(ValueError, match=r"^the time domain simulates one sea realisation: give waves with 1-D "
+                       r"phases$"):
+        timedomain.simulate(c, GRID, f_ext, viscous=two)
