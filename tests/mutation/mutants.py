@@ -52,7 +52,8 @@ SUBSETS = {
     "linear": ["test_linear_transfer.py", "test_nfd_linear_limit.py", "test_reference_time_domain.py"],
     "timedomain": ["test_timedomain_kernel.py", "test_timedomain_synthetic.py", "test_timedomain_forces.py",
                    "test_timedomain_simulate.py", "test_consistency_with_nfd.py",
-                   "test_reference_time_domain.py", "test_reference_radiation_memory.py"],
+                   "test_reference_time_domain.py", "test_reference_radiation_memory.py",
+                   "test_mutants_timedomain.py", "test_mutants_timedomain_march.py"],
 }
 
 #: mutant name -> why it is equivalent (cannot change any result). Filled from the survivors' review.

@@ -1,0 +1,117 @@
+"""The time-domain march against scipy.integrate.solve_ivp, and fastest_settings on an analytic oscillator.
+
+1. The synthetic craft of tests/test_timedomain_synthetic.py has the analytic causal memory
+   ``K(t) = sum_r R_r exp(-beta_r t) cos(nu_r t)``; its convolution ``int K(tau) v(t - tau) dtau`` is
+   ``sum_r R_r Re y_r`` with ``y_r' = (-beta_r + i nu_r) y_r + v``, so Cummins' equation becomes an ODE that
+   solve_ivp integrates with a right-hand side written here (no swathlib code but the test system's data).
+   Driven by Appendix A's 0 kn waves and a nonlinear, time-dependent force (heave quadratic damping, a
+   parametric heave spring at a wave frequency, a cubic pitch spring; together they change the motion by
+   38 % and 16 % of the linear one), started from rest for three periods (transient left: 7e-6 of the peak),
+   the last period must equal swathlib's (RK4 at h = dt/2 with the FIR memory, run until periodic to
+   1e-9) within 2e-4 of each DOF's peak (measured 1.3e-5 heave, 2.8e-5 pitch; RK4's error at h = dt/2 is
+   about (omega h)^4 / 120 ~ 4e-5 at 1.5 rad/s).
+2. fastest_settings on ``x'' + c x' + x = F(t)`` (tests/test_mutants_timedomain.py's oscillator, exact
+   ``X = F / (1 - omega^2 + i c omega)``): near resonance RK4 at h = dt is 3-7 % off, at h = dt/2 0.1-6 %
+   depending on how periodic the run is, which makes the choice of step and tolerance visible.
+"""
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from swathlib import timedomain
+from test_mutants_timedomain import SMALL, oscillator
+from test_timedomain_synthetic import A_INF, GRID, INERTIA, KERNEL_TERMS, STIFFNESS, coefficients, seaway
+
+C2, KP, K3 = 4.0e5, 3.0e5, 2.0e9          # N s^2/m^2, N/m, N m / rad^3
+
+
+def _loads():
+    _, f_ext, _ = seaway(0.0)
+    bins = np.flatnonzero(np.abs(f_ext).sum(axis=1) > 0)
+    return f_ext, bins
+
+
+def _force(w_p):
+    def force(t, x, v):
+        return np.array([-C2 * v[0] * abs(v[0]) - KP * np.cos(w_p * t) * x[0], -K3 * x[1] ** 3])
+    return force
+
+
+def _reference(f_ext, bins, force, periods=3):
+    """solve_ivp of (M + A_inf) x'' + sum_r R_r Re y_r + C x = F(t) + force, from rest; the last period."""
+    minv = np.linalg.inv(INERTIA + A_INF)
+    lam = np.array([-b + 1j * nu for _, b, nu in KERNEL_TERMS])
+    R = np.array([r for r, _, _ in KERNEL_TERMS])
+    F, w = f_ext[bins].T, GRID.omega[bins]
+    nr = len(KERNEL_TERMS)
+
+    def rhs(t, y):
+        x, v = y[0:2], y[2:4]
+        yc = y[4:4 + 2 * nr].reshape(nr, 2) + 1j * y[4 + 2 * nr:].reshape(nr, 2)
+        memory = np.einsum("rab,rb->a", R, yc.real)
+        f = np.real(F @ np.exp(1j * w * t)) - STIFFNESS @ x - memory + force(t, x, v)
+        dy = lam[:, None] * yc + v[None, :]
+        return np.concatenate([v, minv @ f, dy.real.ravel(), dy.imag.ravel()])
+
+    T = GRID.period
+    sol = solve_ivp(rhs, (0.0, periods * T), np.zeros(4 + 4 * nr), method="LSODA", rtol=1e-8, atol=1e-10,
+                    t_eval=(periods - 1) * T + GRID.t)
+    assert sol.success
+    return sol.y[:2], sol.y[2:4]
+
+
+def test_march_with_memory_and_a_nonlinear_force_matches_solve_ivp():
+    f_ext, bins = _loads()
+    force = _force(GRID.omega[bins[3]])
+    x_ref, v_ref = _reference(f_ext, bins, force)
+    td = timedomain.simulate(coefficients(), GRID, f_ext, force=force, substeps=2, tol=1e-9, max_periods=40)
+    scale = np.abs(x_ref).max(axis=1)
+    err = np.abs(td.x - x_ref).max(axis=1) / scale
+    assert np.all(err < 2e-4), err
+    err_v = np.abs(td.v - v_ref).max(axis=1) / np.abs(v_ref).max(axis=1)
+    assert np.all(err_v < 2e-4), err_v
+    # the nonlinear force matters: without it the motion differs by more than 10 %
+    lin = timedomain.simulate(coefficients(), GRID, f_ext, substeps=2, tol=1e-6, max_periods=40)
+    assert np.all(np.abs(lin.x - x_ref).max(axis=1) / scale > 0.1)
+
+
+# --- fastest_settings ----------------------------------------------------------------------------------
+
+def test_fastest_settings_takes_the_loosest_tolerance_at_the_largest_step_that_agrees():
+    """c = 0.1, rtol 2.5 %: at h = dt every tolerance is off by more than 2.5 % (RK4, 3.4-5.5 %); at h = dt/2
+    the loosest (0.1) already agrees (2.1 %) after 3.375 periods, and h = dt/3 cannot be faster:
+    3 (0.25 + 2) periods >= 2 x 3.375."""
+    co, f, X = oscillator(c=0.1)
+    best = timedomain.fastest_settings(co, SMALL, f, X, rtol=0.025)
+    tols = (1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 1e-4)
+    assert [(r["substeps"], r["tol"]) for r in best["tried"]] == [(1, t) for t in tols] + [(2, 0.1)]
+    assert all(r["max_amplitude_rel_diff"] > 0.025 for r in best["tried"][:-1])
+    assert best["settings"] == {"substeps": 2, "tol": 0.1, "ramp": 0.25}
+    assert best["periods"] == 3.375 and 3 * 2.25 >= 2 * best["periods"]
+    exact = timedomain.agreement(best["result"].X, X)["max_amplitude_rel_diff"]
+    assert best["agreement"]["max_amplitude_rel_diff"] == exact and exact <= 0.025
+    assert best["tried"][-1]["max_amplitude_rel_diff"] == exact
+    assert best["tried"][-1]["periods"] == 3.375 and best["seconds"] == best["tried"][-1]["seconds"] > 0
+    assert best["result"].settings["substeps"] == 2 and best["result"].settings["ramp_periods"] == 0.25
+
+
+def test_fastest_settings_default_rtol_is_two_percent():
+    """c = 0.05: at h = dt/2 the tolerance 0.1 leaves 5.7 %, 0.03 leaves 1.8 %: the default 2 % takes 0.03."""
+    co, f, X = oscillator(c=0.05)
+    best = timedomain.fastest_settings(co, SMALL, f, X, substeps=(2, 1))
+    assert best["settings"] == {"substeps": 2, "tol": 0.03, "ramp": 0.25}
+    assert best["agreement"]["max_amplitude_rel_diff"] <= 0.02
+    rows = [r for r in best["tried"] if r["substeps"] == 2]
+    assert [r["tol"] for r in rows] == [0.1, 0.03] and rows[0]["max_amplitude_rel_diff"] > 0.02
+
+
+def test_fastest_settings_with_a_longer_ramp_and_no_agreement():
+    co, f, X = oscillator(c=0.1)
+    with pytest.raises(RuntimeError, match=r"^no time-domain setting tried agrees with the reference within 1e-09 "
+                       r"\(or becomes periodic\): \[\{'substeps': 1, 'tol': 0\.1, 'periods': ") as info:
+        timedomain.fastest_settings(co, SMALL, f, X, rtol=1e-9, substeps=(1,), tols=(1e-4, 1e-1), ramp=1.0,
+                                    max_periods=6)
+    msg = str(info.value)
+    # the loosest first; the tight one is not periodic within 6 periods
+    assert msg.index("'tol': 0.1") < msg.index("'tol': 0.0001, 'error': 'time-domain response not periodic")
+    assert "after 6.00 periods" in msg
