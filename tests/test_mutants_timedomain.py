@@ -357,3 +357,24 @@ def test_viscous_input_checks():
     with pytest.raises(ValueError, match=r"^the time domain simulates one sea realisation: give waves with 1-D "
                        r"phases$"):
         timedomain.simulate(c, GRID, f_ext, viscous=two)
+
+
+# --- the controller stepped one sample at a time ------------------------------------------------------------
+
+def test_controller_stepped_sample_by_sample_is_the_controller_run_on_its_clock():
+    """_Controller is FinController.run one sample at a time on the clock T it is given (here 0.2 s, not the
+    controller's own 0.1 s); peek gives the next sample's angle without advancing."""
+    ctrl = FinController()
+    u = 0.8 * np.sin(0.9 * 0.2 * np.arange(40)) + 0.3         # heave velocity, m/s: the clip and the rate limit act
+    ref = ctrl.run(u, sample_time=0.2)
+    step = timedomain._Controller(ctrl, 0.2)
+    assert step.T == 0.2
+    got = []
+    for uk in u:
+        ahead = step.peek(uk)
+        assert step.peek(uk) == ahead                           # peeking does not advance
+        order, angle = step(uk)
+        assert angle == ahead and type(angle) is float and type(order) is float
+        got.append((order, angle))
+    np.testing.assert_allclose(np.array(got), np.stack([ref.order, ref.angle], axis=1), rtol=1e-12, atol=1e-15)
+    assert np.ptp(ref.angle) > 0 and not np.allclose(ctrl.run(u, sample_time=0.1).angle, ref.angle)

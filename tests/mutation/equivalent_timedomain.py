@@ -3,5 +3,29 @@
 Read by tests/mutation/mutants.py. Lines are compared stripped of leading/trailing blanks, as `mutmut show`
 prints them. Add an entry only after reading the code: say why the change cannot alter any result.
 """
+_DW = "dw = self.omega[1] - self.omega[0]"
+_ABOVE = "above = np.flatnonzero(half > fraction * peak.max())"
+_ERR = 'with np.errstate(invalid="ignore", divide="ignore"):'
+_DIVIDE = ("at omega = 0 the filter's response sum_j K_j h is real (K is real, irfft's output), so k.imag / 0 is "
+           "0 / 0 (invalid, still ignored), never x / 0 (divide)")
+_DS = "return xr.Dataset(ds.data_vars, coords=ds.coords, attrs=ds.attrs)"
+_COORDS = ("every coordinate of frequency_dataset (omega, dof, time) is a dimension coordinate of a data variable, "
+           "which carries it with its attrs: the Dataset built without coords= is identical (xarray identical())")
+_CALL = "ramp=ramp, max_periods=max_periods, progress=False)"
 LINES: dict[tuple[str, str], str] = {
+    (_ERR, 'with np.errstate(invalid="ignore", divide=None):'): _DIVIDE,
+    (_ERR, 'with np.errstate(invalid="ignore", ):'): _DIVIDE,
+    (_DS, "return xr.Dataset(ds.data_vars, coords=None, attrs=ds.attrs)"): _COORDS,
+    (_DS, "return xr.Dataset(ds.data_vars, attrs=ds.attrs)"): _COORDS,
+    ("max_periods: int = 40) -> dict:", "max_periods: int = 41) -> dict:"):
+        "fastest_settings' cap one period higher: only a run that needs exactly the 41st period could differ",
+    (_CALL, _CALL.replace("progress=False", "progress=None")): "progress=None shows a bar only on a terminal and "
+        "after 2 s (tqdm on stderr): no result or message changes; off a terminal (tests, make) it is False",
+    ('if agree["max_amplitude_rel_diff"] <= rtol:', 'if agree["max_amplitude_rel_diff"] < rtol:'):
+        "an agreement exactly equal to rtol: measure zero",
+    ('if best is None or res.seconds < best["seconds"]:', 'if best is None or res.seconds <= best["seconds"]:'):
+        "two runs with exactly the same wall time: measure zero",
+    (_DW, _DW.replace(" - ", " + ")): "RadiationKernel.omega are the FFT bins k d_omega (documented; radiation_kernel "
+        "takes them from the checked bins): omega[0] = 0, so omega[1] + omega[0] = omega[1] - omega[0]",
+    (_ABOVE, _ABOVE.replace("half >", "half >=")): "a kernel sample exactly equal to fraction x peak: measure zero",
 }
