@@ -249,6 +249,11 @@ def test_agreement_of_known_amplitudes_and_phases():
     assert np.isnan(wide["max_phase_diff"])
     none = timedomain.agreement(X, X_ref, threshold=2.0)
     assert none["bins_compared"] == [0, 0] and none["max_amplitude_rel_diff"] == 0.0
+    # a DOF at rest in the reference has no bin above 5 % of its (zero) peak: nothing compared there
+    still = X_ref.copy()
+    still[:, 1] = 0.0
+    one = timedomain.agreement(X, still)
+    assert one["bins_compared"] == [2, 0] and one["max_amplitude_rel_diff"] == pytest.approx(0.1, rel=1e-12)
 
 
 def test_to_dataset_names_units_and_attributes():

@@ -25,6 +25,9 @@ LINES: dict[tuple[str, str], str] = {
         "an agreement exactly equal to rtol: measure zero",
     ('if best is None or res.seconds < best["seconds"]:', 'if best is None or res.seconds <= best["seconds"]:'):
         "two runs with exactly the same wall time: measure zero",
+    ('"bins_compared": big.sum(axis=0).tolist(), "max_phase_diff": float("nan")}',
+     '"bins_compared": big.sum(axis=0).tolist(), "max_phase_diff": float("NAN")}'):
+        "float() reads nan case-insensitively: the same NaN",
     (_DW, _DW.replace(" - ", " + ")): "RadiationKernel.omega are the FFT bins k d_omega (documented; radiation_kernel "
         "takes them from the checked bins): omega[0] = 0, so omega[1] + omega[0] = omega[1] - omega[0]",
     (_ABOVE, _ABOVE.replace("half >", "half >=")): "a kernel sample exactly equal to fraction x peak: measure zero",
