@@ -184,3 +184,34 @@ def test_controller_run_agrees_with_nfd_in_amplitude_phase_and_fin_angle():
     assert np.abs(td.fin_angle - fin_nfd).max() < 2e-4 * np.abs(fin_nfd).max()
     assert np.abs(td.fin_order - order_nfd).max() < 2e-4 * np.abs(order_nfd).max()
     assert td.settings["fin_hold"] == "linear" and td.settings["controller"] is True
+
+
+@pytest.mark.parametrize("ramp", [0.25, 1.0])
+def test_transient_under_the_half_cosine_ramp_matches_solve_ivp(ramp):
+    """From rest, x'' + 0.3 x' + x = r(t) F(t) with the ramp r = (1 - cos(pi t / (ramp T))) / 2 for t < ramp T:
+    the period-to-period differences at every check (max|x_p - x_(p-1)| / max|x_p| over the grid samples, from
+    two ramp-free periods on, every n/16 samples) equal those of solve_ivp within 1 % (RK4 at h = dt/4 with the
+    damping as a force, exact at any step: measured 1.4e-3 relative, the late checks being small differences)."""
+    from test_mutants_timedomain import oscillator
+    _, f, _ = oscillator()
+    n, T = SMALL.n_time, SMALL.period
+    undamped = linear.Coefficients(SMALL.omega, np.eye(1), np.zeros((SMALL.n_bins, 1, 1)),
+                                   np.zeros((SMALL.n_bins, 1, 1)), np.eye(1))
+    r = timedomain.simulate(undamped, SMALL, f, force=lambda t, x, v: -0.3 * v, substeps=4, tol=1e-6, ramp=ramp)
+    g_last = round(r.periods * n) - 1
+    bins = np.flatnonzero(f[:, 0])
+
+    def rhs(t, y):
+        ramp_t = 0.5 * (1 - np.cos(np.pi * t / (ramp * T))) if t < ramp * T else 1.0
+        force = ramp_t * np.real(f[bins, 0] @ np.exp(1j * SMALL.omega[bins] * t))
+        return [y[1], force - 0.3 * y[1] - y[0]]
+
+    t = np.arange(g_last + 1) * SMALL.dt
+    x = solve_ivp(rhs, (0, t[-1]), [0.0, 0.0], method="DOP853", rtol=1e-10, atol=1e-12, t_eval=t,
+                  max_step=SMALL.dt).y[0]
+    first = int(np.ceil(ramp * n)) + 2 * n - 1
+    ref = [np.abs(x[g - n + 1:g + 1] - x[g - 2 * n + 1:g - n + 1]).max() / np.abs(x[g - n + 1:g + 1]).max()
+           for g in range(first, g_last + 1, n // 16)]
+    assert r.periodicity.size == len(ref) > 3
+    np.testing.assert_allclose(r.periodicity, ref, rtol=0.01)
+    np.testing.assert_allclose(r.x[0], np.roll(x[-n:], (g_last + 1) % n), atol=1e-4 * np.abs(x).max())
