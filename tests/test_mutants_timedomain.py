@@ -383,3 +383,18 @@ def test_controller_stepped_sample_by_sample_is_the_controller_run_on_its_clock(
         got.append((order, angle))
     np.testing.assert_allclose(np.array(got), np.stack([ref.order, ref.angle], axis=1), rtol=1e-12, atol=1e-15)
     assert np.ptp(ref.angle) > 0 and not np.allclose(ctrl.run(u, sample_time=0.1).angle, ref.angle)
+
+
+def test_calm_water_has_no_orbital_velocity():
+    """waves=None (calm water, forced through f_ext only): zero orbital velocity at every element and sample,
+    and the stepper then gives the forces of ViscousForces without waves."""
+    _, f_ext, _ = seaway(10.0)
+    model = forces.ViscousForces(elements(), None, 10 * KNOT, GRID.t)
+    ux, uz = timedomain._element_wave_tables(model, GRID, 2 * GRID.n_time)
+    n_el = len(elements().x)
+    assert ux.shape == uz.shape == (2 * GRID.n_time, n_el)
+    assert not np.any(ux) and not np.any(uz)
+    stepper = timedomain._ElementStepper(model)
+    x, v = np.array([0.2, 0.01]), np.array([-0.5, 0.03])
+    got = stepper(x[1], v[0], v[1], ux[3, stepper.hull], uz[3, stepper.hull], ux[3, stepper.fin], uz[3, stepper.fin])
+    np.testing.assert_allclose(got, model(GRID.t[1], x, v), rtol=1e-10)
