@@ -398,3 +398,38 @@ def test_calm_water_has_no_orbital_velocity():
     x, v = np.array([0.2, 0.01]), np.array([-0.5, 0.03])
     got = stepper(x[1], v[0], v[1], ux[3, stepper.hull], uz[3, stepper.hull], ux[3, stepper.fin], uz[3, stepper.fin])
     np.testing.assert_allclose(got, model(GRID.t[1], x, v), rtol=1e-10)
+
+
+class _Bar:
+    """Records what simulate asks of tqdm (the user's progress bar)."""
+    made = []
+
+    def __init__(self, **kwargs):
+        self.kwargs, self.updates, self.closed = kwargs, [], 0
+        _Bar.made.append(self)
+
+    def update(self, k):
+        self.updates.append(k)
+
+    def close(self):
+        self.closed += 1
+
+
+@pytest.mark.parametrize("progress, disable, delay", [(True, False, 0.0), (False, True, 0.0), (None, None, 2.0)])
+def test_progress_bar_counts_whole_periods(monkeypatch, progress, disable, delay):
+    """One bar over max_periods periods, advanced by one at each whole period simulated, removed at the end;
+    progress=None leaves tqdm to show it only on a terminal and after 2 s."""
+    import tqdm.auto
+    monkeypatch.setattr(tqdm.auto, "tqdm", _Bar)
+    _Bar.made.clear()
+    co, f, _ = oscillator()
+    r = timedomain.simulate(co, SMALL, f, tol=1e-4, max_periods=30, progress=progress)
+    (bar,) = _Bar.made
+    assert bar.kwargs == {"total": 30, "unit": "period", "disable": disable, "delay": delay, "leave": False,
+                          "desc": "time domain"}
+    g_last = round(r.periods * SMALL.n_time) - 1
+    assert bar.updates == [1] * (g_last // SMALL.n_time) and bar.closed == 1
+    _Bar.made.clear()
+    with pytest.raises(timedomain.NotPeriodicError):
+        timedomain.simulate(co, SMALL, f, tol=1e-12, max_periods=3, progress=progress)
+    assert _Bar.made[0].closed == 1 and _Bar.made[0].updates == [1, 1]
