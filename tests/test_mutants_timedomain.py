@@ -433,3 +433,17 @@ def test_progress_bar_counts_whole_periods(monkeypatch, progress, disable, delay
     with pytest.raises(timedomain.NotPeriodicError):
         timedomain.simulate(co, SMALL, f, tol=1e-12, max_periods=3, progress=progress)
     assert _Bar.made[0].closed == 1 and _Bar.made[0].updates == [1, 1]
+
+
+@pytest.mark.parametrize("speed, rho", [(1.0, 1025.0), (10.0, 1000.0)])
+def test_stepper_at_low_speed_and_another_density(speed, rho):
+    """At 1 kn (0.51 m/s) the fins are lifting surfaces like at 10 kn; a density other than the default is used."""
+    waves, _, _ = seaway(10.0)
+    model = forces.ViscousForces(elements(), waves, speed * KNOT, GRID.t, rho=rho)
+    stepper = timedomain._ElementStepper(model, (0, 1, 2, 3))
+    ux, uz = timedomain._element_wave_tables(model, GRID, GRID.n_time)
+    x, v = np.array([0.3, -0.02]), np.array([0.7, 0.04])
+    got = stepper(x[1], v[0], v[1], ux[5, stepper.hull], uz[5, stepper.hull], ux[5, stepper.fin], uz[5, stepper.fin],
+                  0.1)
+    want = model(GRID.t[5], x, v, delta=np.full((4, 1), 0.1))
+    np.testing.assert_allclose(got, want, rtol=1e-10)

@@ -215,3 +215,13 @@ def test_transient_under_the_half_cosine_ramp_matches_solve_ivp(ramp):
     assert r.periodicity.size == len(ref) > 3
     np.testing.assert_allclose(r.periodicity, ref, rtol=0.01)
     np.testing.assert_allclose(r.x[0], np.roll(x[-n:], (g_last + 1) % n), atol=1e-4 * np.abs(x).max())
+
+
+def test_fastest_settings_tries_half_the_step_while_two_ramp_free_periods_cost_less():
+    """c = 0.05, rtol 10 %: h = dt meets it at the tolerance 0.03 after 6.25 periods; h = dt/2 could still be
+    faster (2 x 2.25 periods < 6.25), so it is tried."""
+    co, f, X = oscillator(c=0.05)
+    best = timedomain.fastest_settings(co, SMALL, f, X, rtol=0.1, substeps=(1, 2))
+    rows = [(r["substeps"], r["tol"]) for r in best["tried"]]
+    assert rows[:3] == [(1, 0.1), (1, 0.03), (2, 0.1)]
+    assert best["tried"][1]["periods"] == 6.25 and best["tried"][1]["max_amplitude_rel_diff"] <= 0.1

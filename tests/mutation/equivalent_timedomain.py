@@ -19,6 +19,10 @@ LINES: dict[tuple[str, str], str] = {
     (_DS, "return xr.Dataset(ds.data_vars, attrs=ds.attrs)"): _COORDS,
     ("max_periods: int = 40) -> dict:", "max_periods: int = 41) -> dict:"):
         "fastest_settings' cap one period higher: only a run that needs exactly the 41st period could differ",
+    (_CALL, "ramp=ramp, max_periods=max_periods, )"): "simulate's default progress=None: as the progress=None "
+        "mutant, a bar only on a terminal after 2 s, no result or message changes",
+    ("self.driven = np.isin(el.fin_index[self.fin], controller_fins).astype(float)",
+     "self.driven = np.isin(el.fin_index[self.fin], controller_fins).astype(None)"): "astype(None) is float64",
     (_CALL, _CALL.replace("progress=False", "progress=None")): "progress=None shows a bar only on a terminal and "
         "after 2 s (tqdm on stderr): no result or message changes; off a terminal (tests, make) it is False",
     ('if agree["max_amplitude_rel_diff"] <= rtol:', 'if agree["max_amplitude_rel_diff"] < rtol:'):
