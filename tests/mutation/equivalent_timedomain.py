@@ -12,7 +12,13 @@ _DS = "return xr.Dataset(ds.data_vars, coords=ds.coords, attrs=ds.attrs)"
 _COORDS = ("every coordinate of frequency_dataset (omega, dof, time) is a dimension coordinate of a data variable, "
            "which carries it with its attrs: the Dataset built without coords= is identical (xarray identical())")
 _CALL = "ramp=ramp, max_periods=max_periods, progress=False)"
+_INIT = 'def __init__(self, coeffs, grid, f_ext, kernel, viscous, force, ctrl, ctrl_every, ramp, fin_hold="linear"):'
+_UNUSED = "_Run's only caller, simulate, always passes fin_hold (checked there): the default is never used"
+_D = "m, n, d = kernel.substeps, grid.n_time, coeffs.inertia.shape[0]"
 LINES: dict[tuple[str, str], str] = {
+    (_INIT, _INIT.replace('"linear"', '"XXlinearXX"')): _UNUSED,
+    (_INIT, _INIT.replace('"linear"', '"LINEAR"')): _UNUSED,
+    (_D, _D.replace("shape[0]", "shape[1]")): "Coefficients checks inertia (d, d): shape[1] = shape[0]",
     (_ERR, 'with np.errstate(invalid="ignore", divide=None):'): _DIVIDE,
     (_ERR, 'with np.errstate(invalid="ignore", ):'): _DIVIDE,
     (_DS, "return xr.Dataset(ds.data_vars, coords=None, attrs=ds.attrs)"): _COORDS,
