@@ -15,7 +15,20 @@ _CALL = "ramp=ramp, max_periods=max_periods, progress=False)"
 _INIT = 'def __init__(self, coeffs, grid, f_ext, kernel, viscous, force, ctrl, ctrl_every, ramp, fin_hold="linear"):'
 _UNUSED = "_Run's only caller, simulate, always passes fin_hold (checked there): the default is never used"
 _D = "m, n, d = kernel.substeps, grid.n_time, coeffs.inertia.shape[0]"
+_TAB = "self.ramp_tab = half_cosine_ramp(np.arange(self.ramp_half + 1), self.ramp_half)"
+_R = "r = self.ramp_tab[i] if i < self.ramp_half else 1.0"
+_FORCE = "f = f + np.asarray(self.force(0.5 * i * self.h, x, v), dtype=float)"
+_REAL = ("f is a float array: adding the force as the int or float array numpy infers gives the same float values "
+         "(the force is documented real, (d,))")
+_CLOCK = "self.ctrl = _Controller(ctrl, grid.dt / (m // ctrl_every))"
 LINES: dict[tuple[str, str], str] = {
+    (_TAB, _TAB.replace("+ 1)", "+ 2)")): "accel reads ramp_tab[i] only for i <= ramp_half: one more entry is never read",
+    (_R, _R.replace("i < self", "i <= self")): "ramp_tab[ramp_half] = half_cosine_ramp(L, L) = 1.0 exactly (t < length "
+        "is False there): the same value as the else branch",
+    (_FORCE, _FORCE.replace("dtype=float", "dtype=None")): _REAL,
+    (_FORCE, _FORCE.replace(", dtype=float)", ", )")): _REAL,
+    (_CLOCK, _CLOCK.replace("m // ctrl_every", "m / ctrl_every")): "ctrl_every = m // q divides m (m % q == 0 is "
+        "checked): m / ctrl_every is the same integer value q, as a float",
     (_INIT, _INIT.replace('"linear"', '"XXlinearXX"')): _UNUSED,
     (_INIT, _INIT.replace('"linear"', '"LINEAR"')): _UNUSED,
     (_D, _D.replace("shape[0]", "shape[1]")): "Coefficients checks inertia (d, d): shape[1] = shape[0]",
