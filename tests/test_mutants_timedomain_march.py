@@ -166,11 +166,15 @@ def test_fastest_settings_with_a_longer_ramp_and_no_agreement():
                                                   "not periodic to tol=1e-05 after 6.00 periods")
 
 
-def test_controller_run_agrees_with_nfd_in_amplitude_phase_and_fin_angle():
+@pytest.mark.parametrize("substeps", [None, 6])
+def test_controller_run_agrees_with_nfd_in_amplitude_phase_and_fin_angle(substeps):
     """The synthetic craft at 10 kn with the fin controller at the printed gain, fin angle moving linearly
     between controller samples: amplitude within 2e-4 at the bins above 5 % of the peak, phase within 2e-4 rad
-    at the wave bins, fin angle within 2e-4 of its peak (measured 8.6e-5, 5.3e-5 rad, 3.2e-5; predicting the
-    fin line from the pitch instead of the heave acceleration gives 4.6e-4, 8.4e-4 rad, 5.0e-4)."""
+    at the wave bins, fin angle within 2e-4 of its peak (measured 8.6e-5, 5.3e-5 rad, 3.2e-5 at the default
+    h = dt/3, one step per controller sample; predicting the fin line from the pitch instead of the heave
+    acceleration gives 4.6e-4, 8.4e-4 rad, 5.0e-4). At h = dt/6 (two steps per sample, the second starting
+    on the line) 8.5e-5, 5.1e-5 rad, 3.1e-5; starting the second step off the line (delta_s - slope t) gives
+    6.3e-4, 9.3e-4 rad, 6.0e-4."""
     from swathlib import nfd, spectral
     from swathlib.controller import FinController
     from test_timedomain_synthetic import viscous_model
@@ -178,7 +182,8 @@ def test_controller_run_agrees_with_nfd_in_amplitude_phase_and_fin_angle():
     X = nfd.solve(GRID.omega, linear.receptance(c), f_ext, model, tol=1e-10).X
     x, v = spectral.to_time(X.T, GRID.n_time), spectral.to_time(1j * GRID.omega * X.T, GRID.n_time)
     order_nfd, fin_nfd = model.fin_series(GRID.t, x, v)
-    td = timedomain.simulate(c, GRID, f_ext, viscous=model, tol=1e-4)
+    td = timedomain.simulate(c, GRID, f_ext, viscous=model, tol=1e-4, substeps=substeps)
+    assert td.settings["substeps"] == (substeps or 3) and td.settings["h"] == GRID.dt / (substeps or 3)
     agree = timedomain.agreement(td.X, X, wave)
     assert agree["max_amplitude_rel_diff"] < 2e-4 and agree["max_phase_diff"] < 2e-4
     assert np.abs(td.fin_angle - fin_nfd).max() < 2e-4 * np.abs(fin_nfd).max()
