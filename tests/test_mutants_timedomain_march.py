@@ -230,3 +230,13 @@ def test_fastest_settings_tries_half_the_step_while_two_ramp_free_periods_cost_l
     rows = [(r["substeps"], r["tol"]) for r in best["tried"]]
     assert rows[:3] == [(1, 0.1), (1, 0.03), (2, 0.1)]
     assert best["tried"][1]["periods"] == 6.25 and best["tried"][1]["max_amplitude_rel_diff"] <= 0.1
+
+
+def test_controller_run_that_does_not_become_periodic_raises():
+    """With the controller, a run to max_periods fills every grid sample of the fin tables, then raises."""
+    from swathlib.controller import FinController
+    from test_timedomain_synthetic import viscous_model
+    c, f_ext, model, _ = viscous_model(10.0, controller=FinController())
+    with pytest.raises(timedomain.NotPeriodicError, match=r"^time-domain response not periodic to tol=1e-12 after "
+                       r"3\.00 periods"):
+        timedomain.simulate(c, GRID, f_ext, viscous=model, tol=1e-12, max_periods=3)

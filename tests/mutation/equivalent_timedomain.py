@@ -21,7 +21,19 @@ _FORCE = "f = f + np.asarray(self.force(0.5 * i * self.h, x, v), dtype=float)"
 _REAL = ("f is a float array: adding the force as the int or float array numpy infers gives the same float values "
          "(the force is documented real, (d,))")
 _CLOCK = "self.ctrl = _Controller(ctrl, grid.dt / (m // ctrl_every))"
+_XG = "xg, vg = np.zeros((max_periods * n + 1, d)), np.zeros((max_periods * n + 1, d))"
+_SPARE = ("the grid tables are written at g <= max_periods n - 1 and read no further: one more spare row is never "
+          "touched")
+_VH = "vhist = np.zeros((L + n_steps_max + 1, d))            # v at steps < 0 are zero (rest)"
+_A1 = "a1 = self.accel(2 * n, x, v, p4[2], d1) if a1 is None else a1"
 LINES: dict[tuple[str, str], str] = {
+    (_XG, "xg, vg = np.zeros((max_periods * n + 2, d)), np.zeros((max_periods * n + 1, d))"): _SPARE,
+    (_XG, "xg, vg = np.zeros((max_periods * n + 1, d)), np.zeros((max_periods * n + 2, d))"): _SPARE,
+    (_VH, _VH.replace("+ 1, d))", "+ 2, d))")): "vhist is written at L + k <= L + n_steps_max - 1 and read at "
+        "k + 2 .. k + L: a second spare row is never touched",
+    (_A1, _A1.replace("if a1 is None", "if (a1 is None) or True")): "a1 is passed only at a controller sample, where "
+        "_fin_line computed it as accel(2k, x, v, p4[2], delta) and the line gives d1 = delta + slope * 0 = delta: "
+        "recomputing gives the same value (passing it is a speed-up)",
     (_TAB, _TAB.replace("+ 1)", "+ 2)")): "accel reads ramp_tab[i] only for i <= ramp_half: one more entry is never read",
     (_R, _R.replace("i < self", "i <= self")): "ramp_tab[ramp_half] = half_cosine_ramp(L, L) = 1.0 exactly (t < length "
         "is False there): the same value as the else branch",
