@@ -26,7 +26,14 @@ _SPARE = ("the grid tables are written at g <= max_periods n - 1 and read no fur
           "touched")
 _VH = "vhist = np.zeros((L + n_steps_max + 1, d))            # v at steps < 0 are zero (rest)"
 _A1 = "a1 = self.accel(2 * n, x, v, p4[2], d1) if a1 is None else a1"
+_ORD = "order = np.zeros(max_periods * n + 1) if self.ctrl else None"
+_ANG = "angle = np.zeros(max_periods * n + 1) if self.ctrl else None"
 LINES: dict[tuple[str, str], str] = {
+    (_ORD, _ORD.replace("+ 1)", "+ 2)")): _SPARE,
+    (_ANG, _ANG.replace("+ 1)", "+ 2)")): _SPARE,
+    (_ANG, _ANG.replace("if self.ctrl", "if (self.ctrl) or True")): "without a controller angle is written only "
+        "under 'if self.ctrl is not None' and _finish returns the fin series only when order is not None: an "
+        "unused array",
     (_XG, "xg, vg = np.zeros((max_periods * n + 2, d)), np.zeros((max_periods * n + 1, d))"): _SPARE,
     (_XG, "xg, vg = np.zeros((max_periods * n + 1, d)), np.zeros((max_periods * n + 2, d))"): _SPARE,
     (_VH, _VH.replace("+ 1, d))", "+ 2, d))")): "vhist is written at L + k <= L + n_steps_max - 1 and read at "
