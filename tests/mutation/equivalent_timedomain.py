@@ -28,7 +28,12 @@ _VH = "vhist = np.zeros((L + n_steps_max + 1, d))            # v at steps < 0 ar
 _A1 = "a1 = self.accel(2 * n, x, v, p4[2], d1) if a1 is None else a1"
 _ORD = "order = np.zeros(max_periods * n + 1) if self.ctrl else None"
 _ANG = "angle = np.zeros(max_periods * n + 1) if self.ctrl else None"
+_FIN0 = "line, fin = None, (0.0, 0.0)"
+_FIRST = ("with a controller the first step (k = 0) is a sample and sets fin = ctrl(v0) before it is read; without "
+          "one fin is never read: its start value cannot matter")
 LINES: dict[tuple[str, str], str] = {
+    (_FIN0, "line, fin = None, (1.0, 0.0)"): _FIRST,
+    (_FIN0, "line, fin = None, (0.0, 1.0)"): _FIRST,
     (_ORD, _ORD.replace("+ 1)", "+ 2)")): _SPARE,
     (_ANG, _ANG.replace("+ 1)", "+ 2)")): _SPARE,
     (_ANG, _ANG.replace("if self.ctrl", "if (self.ctrl) or True")): "without a controller angle is written only "
