@@ -55,11 +55,19 @@ def test_settings_are_the_stated_values():
     np.testing.assert_allclose(r.kernel.K[:, 0, 0], np.r_[0.1 / SMALL.dt, np.zeros(n - 1)], atol=1e-12)
     np.testing.assert_allclose(r.t, SMALL.t)
     assert r.fin_order is None and r.fin_angle is None
+    assert all(type(r.settings[k]) is int for k in ("substeps", "check_every", "max_periods", "n_steps"))
+    # a grid of fewer than 32 samples checks every sample
+    tiny = FrequencyGrid(0.25, 16)
+    n16 = tiny.n_bins
+    c16 = linear.Coefficients(tiny.omega, np.eye(1), np.zeros((n16, 1, 1)), np.full((n16, 1, 1), 0.5), np.eye(1))
+    f16 = np.zeros((n16, 1), complex)
+    f16[4, 0] = 0.3
+    assert timedomain.simulate(c16, tiny, f16, tol=1e-3).settings["check_every"] == 1
 
 
 def test_settings_of_a_substepped_run_with_given_options():
     co, f, X = oscillator()
-    r = timedomain.simulate(co, SMALL, f, substeps=2, tol=1e-4, max_periods=30, ramp=1.0, check_every=5,
+    r = timedomain.simulate(co, SMALL, f, substeps=2, tol=1e-4, max_periods=30, ramp=1, check_every=5.0,
                             added_mass_inf=np.zeros((1, 1)), progress=False)
     n = SMALL.n_time
     g = round(r.periods * n) - 1
@@ -67,6 +75,7 @@ def test_settings_of_a_substepped_run_with_given_options():
     assert (s["substeps"], s["h"], s["dt"], s["tol"], s["max_periods"], s["ramp_periods"], s["check_every"]) \
         == (2, SMALL.dt / 2, SMALL.dt, 1e-4, 30, 1.0, 5)
     assert s["added_mass_inf"] == "given" and s["n_steps"] == 2 * g
+    assert type(s["ramp_periods"]) is float and type(s["check_every"]) is int and type(s["tol"]) is float
     assert (g - (n + 2 * n - 1)) % 5 == 0                # ramp of one period, checks every 5 samples
     assert timedomain.agreement(r.X, X)["max_amplitude_rel_diff"] < 0.01   # RK4 at h = dt/2 (measured 3e-3)
     lstsq = timedomain.simulate(co, SMALL, f, substeps=2, tol=1e-2, added_mass_inf="lstsq")
@@ -447,3 +456,14 @@ def test_stepper_at_low_speed_and_another_density(speed, rho):
                   0.1)
     want = model(GRID.t[5], x, v, delta=np.full((4, 1), 0.1))
     np.testing.assert_allclose(got, want, rtol=1e-10)
+
+
+def test_coefficients_off_the_bins_name_the_database_and_the_fix():
+    c = coefficients()
+    bad = linear.Coefficients(c.omega[1:], c.inertia, c.added_mass[1:], c.damping[1:], c.stiffness)
+    with pytest.raises(ValueError, match=r"^the coefficients' omega \(data/swath6a_hydro\.nc, or coefficients "
+                       r"interpolated onto FrequencyGrid\.omega\) must be the FFT bins k\*d_omega, k = 0\.\.n-1 "
+                       r"\(uniform bins starting at 0, at least 3\), e\.g\. FrequencyGrid\.omega$"):
+        timedomain.radiation_kernel(bad)
+    with pytest.raises(ValueError, match=r"^the coefficients' omega \(data/swath6a_hydro\.nc"):
+        timedomain.radiation_kernel(bad, added_mass_inf="lstsq")

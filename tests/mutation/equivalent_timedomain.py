@@ -31,7 +31,14 @@ _ANG = "angle = np.zeros(max_periods * n + 1) if self.ctrl else None"
 _FIN0 = "line, fin = None, (0.0, 0.0)"
 _FIRST = ("with a controller the first step (k = 0) is a sample and sets fin = ctrl(v0) before it is read; without "
           "one fin is never read: its start value cannot matter")
+_DT = "dt = 2 * np.pi / d_omega / n"
+_SCALE = ("the least-squares A_inf is sum k1 k0 / sum k1 k1 with k0 and k1 both divided by dt: any other nonzero "
+          "finite dt scales numerator and denominator alike (the value is the same to round-off)")
 LINES: dict[tuple[str, str], str] = {
+    (_DT, "dt = 3 * np.pi / d_omega / n"): _SCALE,
+    (_DT, "dt = 2 / np.pi / d_omega / n"): _SCALE,
+    (_DT, "dt = 2 * np.pi * d_omega / n"): _SCALE,
+    (_DT, "dt = 2 * np.pi / d_omega * n"): _SCALE,
     (_FIN0, "line, fin = None, (1.0, 0.0)"): _FIRST,
     (_FIN0, "line, fin = None, (0.0, 1.0)"): _FIRST,
     (_ORD, _ORD.replace("+ 1)", "+ 2)")): _SPARE,
