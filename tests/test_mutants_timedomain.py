@@ -196,6 +196,9 @@ def test_anticausal_fraction_is_the_energy_in_the_second_half():
     K[5, 1, 1] = 3.0
     k = timedomain.RadiationKernel(np.arange(5.0), np.zeros((5, 2, 2)), np.zeros((2, 2)), 0.5, K, 1)
     np.testing.assert_allclose(k.anticausal_fraction(), [[5.0 / 7.0, 0.0], [0.0, 1.0]], rtol=1e-15)
+    # a share of energy: the same for a kernel a thousand times weaker (total energy below 1)
+    weak = timedomain.RadiationKernel(k.omega, k.K_hat, k.added_mass_inf, k.h, 1e-3 * K, 1)
+    np.testing.assert_allclose(weak.anticausal_fraction(), [[5.0 / 7.0, 0.0], [0.0, 1.0]], rtol=1e-12)
 
 
 def test_classical_retardation_function_of_a_constant_damping():
@@ -467,3 +470,18 @@ def test_coefficients_off_the_bins_name_the_database_and_the_fix():
         timedomain.radiation_kernel(bad)
     with pytest.raises(ValueError, match=r"^the coefficients' omega \(data/swath6a_hydro\.nc"):
         timedomain.radiation_kernel(bad, added_mass_inf="lstsq")
+
+
+def test_stepper_deflects_only_the_controlled_fins():
+    """A controller driving fins 0 and 1 only: the stepper's forces are ViscousForces' with delta on those fins
+    and none on the others."""
+    waves, _, _ = seaway(10.0)
+    model = forces.ViscousForces(elements(), waves, 10 * KNOT, GRID.t)
+    stepper = timedomain._ElementStepper(model, (0, 1))
+    ux, uz = timedomain._element_wave_tables(model, GRID, GRID.n_time)
+    x, v = np.array([0.3, -0.02]), np.array([0.7, 0.04])
+    got = stepper(x[1], v[0], v[1], ux[9, stepper.hull], uz[9, stepper.hull], ux[9, stepper.fin], uz[9, stepper.fin],
+                  0.12)
+    want = model(GRID.t[9], x, v, delta=np.array([[0.12], [0.12], [0.0], [0.0]]))
+    np.testing.assert_allclose(got, want, rtol=1e-10)
+    assert not np.allclose(want, model(GRID.t[9], x, v, delta=np.full((4, 1), 0.12)))
