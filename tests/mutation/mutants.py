@@ -4,7 +4,7 @@ For each module, a fresh copy of the repository's ``swathlib/``, ``tests/``, ``d
 made under ``$MUTANTS_DIR/<module>`` (default ``/tmp/swathlib-mutants``), with a ``setup.cfg`` that tells mutmut
 to mutate that module only and to run the module's fast test subset (:data:`SUBSETS`: the tests that cover it,
 seconds each; the whole suite is far too slow for mutants). mutmut then maps each test to the functions it calls
-and runs, for each mutant, only the tests that reach the mutated function. One worker, ``nice -n 15``: the
+and runs, for each mutant, only the tests that reach the mutated function. One worker by default (``MUTANTS_CHILDREN=2`` for two), ``nice -n 15``: the
 machine is shared. The repository itself is never modified.
 
     python tests/mutation/mutants.py [module ...]        # default: every module of SUBSETS, in priority order
@@ -23,6 +23,7 @@ alter any result) are listed with the reason in :data:`EQUIVALENT` / :data:`EQUI
 from __future__ import annotations
 
 import json
+import random
 import re
 import os
 import shutil
@@ -33,6 +34,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 WORK = Path(os.environ.get("MUTANTS_DIR", "/tmp/swathlib-mutants"))
 MUTMUT = Path(sys.executable).with_name("mutmut")
+CHILDREN = os.environ.get("MUTANTS_CHILDREN", "1")     # mutmut workers; 1 on a shared machine
 
 #: module -> the tests that cover it (fast: a few seconds each). Priority order.
 SUBSETS = {
@@ -295,7 +297,10 @@ def _status(dest: Path) -> dict[str, str]:
     return status
 
 
-def rerun_survivors(dest: Path, module: str, env: dict):
+SAMPLE_SEED = 14
+
+
+def rerun_survivors(dest: Path, module: str, env: dict, sample: int | None = None):
     """Copy the repository's current tests into an existing run and re-test only its survivors (new tests
     for old survivors, without re-running the mutants already killed)."""
     for target in (dest / "tests", dest / "mutants" / "tests"):
@@ -305,31 +310,41 @@ def rerun_survivors(dest: Path, module: str, env: dict):
         shutil.copy2(dest / "summary.json", dest / "summary-before-rerun.json")
     _config(dest, module)                     # the module's current test subset
     shutil.copy2(dest / "setup.cfg", dest / "mutants" / "setup.cfg")
-    names = [n for n, s in _status(dest).items() if s in UNCAUGHT]
+    status = _status(dest)
+    names = [n for n, s in status.items() if s in UNCAUGHT and s != "not checked"]
+    unrun = sorted(n for n, s in status.items() if s == "not checked")
+    if sample is not None:
+        # only a seeded random sample of the mutants a stopped run never reached (mutant sampling; the survivors
+        # are left as they are): the summary's "not_run" says what the score then leaves out
+        names = sorted(random.Random(SAMPLE_SEED).sample(unrun, min(sample, len(unrun))))
+    else:
+        names += unrun
     if names:
-        subprocess.run(["nice", "-n", "15", str(MUTMUT), "run", "--max-children", "1", *names], cwd=dest, env=env,
+        subprocess.run(["nice", "-n", "15", str(MUTMUT), "run", "--max-children", CHILDREN, *names], cwd=dest, env=env,
                        stdout=open(dest / "mutmut-rerun.log", "w"), stderr=subprocess.STDOUT)
 
 
-def run(module: str, *, fresh: bool = True, rerun: bool = False) -> dict:
+def run(module: str, *, fresh: bool = True, rerun: bool = False, sample: int | None = None) -> dict:
     dest = WORK / module
     env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1", MPLBACKEND="Agg")
     if rerun:
-        rerun_survivors(dest, module, env)
+        rerun_survivors(dest, module, env, sample)
         fresh = False
     if fresh:
         _copy(dest, module)
     if fresh:
-        subprocess.run(["nice", "-n", "15", str(MUTMUT), "run", "--max-children", "1"], cwd=dest, env=env,
+        subprocess.run(["nice", "-n", "15", str(MUTMUT), "run", "--max-children", CHILDREN], cwd=dest, env=env,
                        stdout=open(dest / "mutmut.log", "w"), stderr=subprocess.STDOUT)
     status = _status(dest)
     killed = sorted(n for n, s in status.items() if s == "killed")
     # Every mutant the tests did not catch counts against the score: one that survived its tests and one that
     # no test reaches ("no tests") alike; only the reviewed equivalent ones are set apart.
     uncaught = sorted(n for n, s in status.items() if s in UNCAUGHT and n not in EQUIVALENT)
-    diffs = {n: _diff(dest, n) for n in uncaught}
-    message = [n for n in uncaught if is_message_text(*diffs[n])]
-    by_rule = {n: r for n in uncaught if n not in message and (r := equivalent_reason(*diffs[n]))}
+    # a mutant never run is not classified (its diff is not even read): it counts as not caught
+    diffs = {n: _diff(dest, n) if status[n] != "not checked" else ([], []) for n in uncaught}
+    message = [n for n in uncaught if status[n] != "not checked" and is_message_text(*diffs[n])]
+    by_rule = {n: r for n in uncaught if n not in message and status[n] != "not checked"
+               and (r := equivalent_reason(*diffs[n]))}
     survived = [n for n in uncaught if n not in message and n not in by_rule]
     equivalent = sorted(n for n, s in status.items() if n in EQUIVALENT)
     EQUIVALENT.update(by_rule)
@@ -338,19 +353,26 @@ def run(module: str, *, fresh: bool = True, rerun: bool = False) -> dict:
     caught = len(killed) + sum(1 for s in status.values() if s in ("timeout", "segfault"))
     other = {n: s for n, s in status.items() if s not in ("killed", "survived", "timeout", "segfault")}
     judged = caught + len(survived) + len(message)
+    unrun = [n for n in survived if status[n] == "not checked"]      # a stopped run's never-reached mutants
+    run_judged = judged - len(unrun)
     summary = {"module": module, "tests": SUBSETS[module], "killed": len(killed), "timeout": caught - len(killed),
                "survived": survived, "survived_message_text": message,
                "equivalent": {n: EQUIVALENT[n] for n in equivalent},
                "not_reached": sorted(n for n in survived if status[n] != "survived"), "other": other,
                "score_pct": round(100.0 * caught / judged, 1) if judged else None,
                "score_pct_without_message_text": round(100.0 * caught / (judged - len(message)), 1) if judged else None,
-               "diffs": {n: diffs[n] for n in survived}}
+               "not_run": len(unrun),
+               "score_pct_of_mutants_run": round(100.0 * caught / run_judged, 1) if run_judged else None,
+               "diffs": {n: diffs[n] for n in survived if n not in unrun}}
     (dest / "summary.json").write_text(json.dumps(summary, indent=1, ensure_ascii=False))
     print(f"{module}: {len(killed)} killed, {caught - len(killed)} timeout, {len(survived)} survived "
           f"({len(summary['not_reached'])} of them reached by no test), {len(message)} survived in message text "
           f"only, {len(equivalent)} listed equivalent; score {summary['score_pct']} % of non-equivalent "
           f"({summary['score_pct_without_message_text']} % without the message-text mutants)")
-    for n in survived:
+    if unrun:
+        print(f"  {len(unrun)} mutants never run (counted above as not caught); over the {run_judged} judged mutants "
+              f"that ran: {summary['score_pct_of_mutants_run']} %")
+    for n in (m for m in survived if m not in unrun):
         print(f"  survived{' (no test)' if status[n] != 'survived' else ''}: {n}: {' | '.join(diffs[n][0])} -> "
               f"{' | '.join(diffs[n][1])}")
     return summary
@@ -360,13 +382,15 @@ def main(argv=None) -> int:
     args = list(argv if argv is not None else sys.argv[1:])
     fresh = "--report-only" not in args       # --report-only: summarise an existing run again
     rerun = "--rerun-survivors" in args       # --rerun-survivors: the current tests on an existing run's survivors
+    # --sample=N with --rerun-survivors: of the mutants a stopped run never reached, a seeded sample of N only
+    sample = next((int(a.split("=", 1)[1]) for a in args if a.startswith("--sample=")), None)
     modules = [a for a in args if not a.startswith("--")] or list(SUBSETS)
     unknown = [m for m in modules if m not in SUBSETS]
     if unknown:
         print(f"unknown module(s) {unknown}; choose from {list(SUBSETS)}", file=sys.stderr)
         return 2
     for m in modules:
-        run(m, fresh=fresh, rerun=rerun)
+        run(m, fresh=fresh, rerun=rerun, sample=sample)
         sys.stdout.flush()
     return 0
 
