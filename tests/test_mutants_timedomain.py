@@ -485,3 +485,15 @@ def test_stepper_deflects_only_the_controlled_fins():
     want = model(GRID.t[9], x, v, delta=np.array([[0.12], [0.12], [0.0], [0.0]]))
     np.testing.assert_allclose(got, want, rtol=1e-10)
     assert not np.allclose(want, model(GRID.t[9], x, v, delta=np.full((4, 1), 0.12)))
+
+
+def test_fastest_settings_shows_no_bar_for_its_trials(monkeypatch):
+    """fastest_settings runs many short simulations: each one's bar is disabled (progress=False), so that a user on
+    a terminal does not see a bar flash per trial."""
+    import tqdm.auto
+    monkeypatch.setattr(tqdm.auto, "tqdm", _Bar)
+    _Bar.made.clear()
+    co, f, X = oscillator(c=0.1)
+    best = timedomain.fastest_settings(co, SMALL, f, X, rtol=0.025)
+    assert len(_Bar.made) == len(best["tried"]) > 1
+    assert all(bar.kwargs["disable"] is True and bar.kwargs["delay"] == 0.0 for bar in _Bar.made)

@@ -11,7 +11,6 @@ _DIVIDE = ("at omega = 0 the filter's response sum_j K_j h is real (K is real, i
 _DS = "return xr.Dataset(ds.data_vars, coords=ds.coords, attrs=ds.attrs)"
 _COORDS = ("every coordinate of frequency_dataset (omega, dof, time) is a dimension coordinate of a data variable, "
            "which carries it with its attrs: the Dataset built without coords= is identical (xarray identical())")
-_CALL = "ramp=ramp, max_periods=max_periods, progress=False)"
 _INIT = 'def __init__(self, coeffs, grid, f_ext, kernel, viscous, force, ctrl, ctrl_every, ramp, fin_hold="linear"):'
 _UNUSED = "_Run's only caller, simulate, always passes fin_hold (checked there): the default is never used"
 _D = "m, n, d = kernel.substeps, grid.n_time, coeffs.inertia.shape[0]"
@@ -69,12 +68,8 @@ LINES: dict[tuple[str, str], str] = {
     (_DS, "return xr.Dataset(ds.data_vars, attrs=ds.attrs)"): _COORDS,
     ("max_periods: int = 40) -> dict:", "max_periods: int = 41) -> dict:"):
         "fastest_settings' cap one period higher: only a run that needs exactly the 41st period could differ",
-    (_CALL, "ramp=ramp, max_periods=max_periods, )"): "simulate's default progress=None: as the progress=None "
-        "mutant, a bar only on a terminal after 2 s, no result or message changes",
     ("self.driven = np.isin(el.fin_index[self.fin], controller_fins).astype(float)",
      "self.driven = np.isin(el.fin_index[self.fin], controller_fins).astype(None)"): "astype(None) is float64",
-    (_CALL, _CALL.replace("progress=False", "progress=None")): "progress=None shows a bar only on a terminal and "
-        "after 2 s (tqdm on stderr): no result or message changes; off a terminal (tests, make) it is False",
     ('if agree["max_amplitude_rel_diff"] <= rtol:', 'if agree["max_amplitude_rel_diff"] < rtol:'):
         "an agreement exactly equal to rtol: measure zero",
     ('if best is None or res.seconds < best["seconds"]:', 'if best is None or res.seconds <= best["seconds"]:'):
