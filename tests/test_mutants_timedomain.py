@@ -497,3 +497,71 @@ def test_fastest_settings_shows_no_bar_for_its_trials(monkeypatch):
     best = timedomain.fastest_settings(co, SMALL, f, X, rtol=0.025)
     assert len(_Bar.made) == len(best["tried"]) > 1
     assert all(bar.kwargs["disable"] is True and bar.kwargs["delay"] == 0.0 for bar in _Bar.made)
+
+
+def test_periodicity_of_motions_smaller_than_one():
+    """The measure is relative: a pitch of 0.02 rad whose last period differs by 0.001 rad scores 0.05, as a
+    heave of 20 m differing by 1 m does (the scale below 1 divides like any other)."""
+    n = 8
+    t = np.arange(3 * n + 1)
+    xg = np.zeros((3 * n + 1, 2))
+    xg[:, 0] = 20.0 * np.sin(2 * np.pi * t / n)
+    xg[:, 1] = 0.02 * np.sin(2 * np.pi * t / n)
+    xg[n + 1 + 2, 0] += 1.0                # off the peak (sin 2.75 pi = 0.71): max |w1| = 20; 1/20
+    xg[n + 1 + 2, 1] += 0.001              # 0.001/0.02
+    assert timedomain._periodicity(xg[:, 1:], 2 * n, n) == pytest.approx(0.05, rel=1e-9)
+    assert timedomain._periodicity(xg, 2 * n, n) == pytest.approx(0.05, rel=1e-9)
+    xg[:, 1] = 0.0
+    assert timedomain._periodicity(xg, 2 * n, n) == pytest.approx(1.0 / 20.0, rel=1e-9)
+
+
+def test_periodicity_and_ramp_raise_no_floating_point_warnings():
+    """A DOF at rest (0/0) in the periodicity measure and a zero-length ramp are handled without a numpy
+    RuntimeWarning: a user running with warnings as errors, or reading the log, sees nothing."""
+    n = 8
+    xg = np.zeros((3 * n + 1, 2))
+    xg[:, 0] = np.sin(2 * np.pi * np.arange(3 * n + 1) / n)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert timedomain._periodicity(xg, 2 * n, n) == pytest.approx(0.0, abs=1e-12)
+        np.testing.assert_array_equal(timedomain.half_cosine_ramp(np.array([-1.0, 0.0, 1.0]), 0.0), [1.0, 1.0, 1.0])
+        co, f, _ = oscillator()
+        timedomain.simulate(co, SMALL, f, tol=1e-3, ramp=0.0)
+
+
+def test_a_run_stopped_before_its_first_periodicity_check_reports_an_infinite_measure():
+    """The first check comes after the ramp and two whole periods: max_periods = 2 stops before it, with the
+    measure inf (nothing measured), not an IndexError."""
+    co, f, _ = oscillator()
+    with pytest.raises(timedomain.NotPeriodicError) as info:
+        timedomain.simulate(co, SMALL, f, tol=1e-3, max_periods=2)
+    assert info.value.periods == 2.0 and info.value.measure == np.inf
+
+
+def test_coefficients_a_hair_off_the_bins_are_refused():
+    """coeffs.omega must be the grid's bins to 1e-9 relative (and 1e-12 rad/s at omega = 0): 1e-7 off is another
+    grid, as is a zero bin moved to 1e-10 rad/s."""
+    co, f, _ = oscillator()
+    msg = r"^coeffs\.omega must be the 17 bins of the grid \(d_omega = 0\.25\)$"
+    for omega in (co.omega * (1 + 1e-7), co.omega + np.r_[1e-10, np.zeros(co.omega.size - 1)]):
+        moved = linear.Coefficients(omega, co.inertia, co.added_mass, co.damping, co.stiffness)
+        with pytest.raises(ValueError, match=msg):
+            timedomain.simulate(moved, SMALL, f)
+    fine = linear.Coefficients(co.omega * (1 + 1e-11), co.inertia, co.added_mass, co.damping, co.stiffness)
+    timedomain.simulate(fine, SMALL, f, tol=1e-3)          # round-off is the same grid
+
+
+def test_seconds_and_the_debug_line(caplog):
+    """The run's wall time lies between 0 and the time measured around the call; the debug line gives the
+    periods, steps, step length and seconds."""
+    import logging
+    import time
+    co, f, _ = oscillator()
+    t0 = time.perf_counter()
+    with caplog.at_level(logging.DEBUG, logger="swathlib.timedomain"):
+        r = timedomain.simulate(co, SMALL, f, tol=1e-3)
+    wall = time.perf_counter() - t0
+    assert 0 < r.seconds <= wall
+    line = [rec.getMessage() for rec in caplog.records if rec.getMessage().startswith("time domain: ")]
+    assert line == [f"time domain: {r.periods:.3g} periods, {r.settings['n_steps']} steps of {SMALL.dt:.4g} s, "
+                    f"{r.seconds:.2f} s"]

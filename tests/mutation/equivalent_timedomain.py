@@ -80,4 +80,19 @@ LINES: dict[tuple[str, str], str] = {
     (_DW, _DW.replace(" - ", " + ")): "RadiationKernel.omega are the FFT bins k d_omega (documented; radiation_kernel "
         "takes them from the checked bins): omega[0] = 0, so omega[1] + omega[0] = omega[1] - omega[0]",
     (_ABOVE, _ABOVE.replace("half >", "half >=")): "a kernel sample exactly equal to fraction x peak: measure zero",
+    # from the sampled re-run of the stopped run's never-reached mutants (lead)
+    ("k1 = np.fft.irfft(1j * coeffs.omega / dt, n=n)", "k1 = np.fft.irfft(1j * coeffs.omega / dt, n=None)"):
+        "omega holds the grid's n // 2 + 1 bins (checked) and n is even: irfft's default length 2 (bins - 1) is n",
+    ("padded = np.zeros((n_fine // 2 + 1,) + spectrum.shape[1:], complex)",
+     "padded = np.zeros((n_fine // 2 + 2,) + spectrum.shape[1:], complex)"):
+        "one more zero bin past the fine grid's Nyquist: spectral.to_time's irfft(n=n_fine) drops it, the same signal",
+    ("return np.moveaxis(spectral.to_time(np.moveaxis(padded, 0, -1), n_fine), -1, 0)",
+     "return np.moveaxis(spectral.to_time(np.moveaxis(padded, 0, +1), n_fine), -1, 0)"):
+        "_on_fine_grid's two callers pass 2-D spectra (n_bins, n_el) and (n_bins, d): axis +1 is axis -1",
+    ("rel = np.where(scale > 0, diff / np.where(scale > 0, scale, 1.0), np.where(diff > 0, np.inf, 0.0))",
+     "rel = np.where(scale > 0, diff / np.where(scale > 0, scale, 2.0), np.where(diff > 0, np.inf, 0.0))"):
+        "the safe divisor where scale == 0, whose quotient the outer where discards: 1 or 2 give the same rel",
+    ("return np.where(t < length, 0.5 * (1.0 - np.cos(np.pi * np.clip(t, 0, length) / length)), 1.0)",
+     "return np.where(t < length, 0.5 * (1.0 - np.cos(np.pi * np.clip(t, 0, None) / length)), 1.0)"):
+        "the ramp's formula is kept only where t < length: clipping t above at length changes only discarded values",
 }
