@@ -95,4 +95,7 @@ LINES: dict[tuple[str, str], str] = {
     ("return np.where(t < length, 0.5 * (1.0 - np.cos(np.pi * np.clip(t, 0, length) / length)), 1.0)",
      "return np.where(t < length, 0.5 * (1.0 - np.cos(np.pi * np.clip(t, 0, None) / length)), 1.0)"):
         "the ramp's formula is kept only where t < length: clipping t above at length changes only discarded values",
+    ('with np.errstate(invalid="ignore", divide="ignore"):', 'with np.errstate(invalid=None, divide="ignore"):'):
+        "_periodicity's windows are finite (a non-finite one returns NaN above) and its divisor is safe: no invalid "
+        "operation occurs, so the errstate's invalid setting changes nothing (tested with warnings as errors)",
 }
