@@ -220,6 +220,7 @@ def test_half_cosine_ramp_values():
     np.testing.assert_allclose(timedomain.half_cosine_ramp(t, 4.0),
                                [0.0, 0.0, (1 - np.cos(np.pi / 4)) / 2, 0.5, (1 - np.cos(3 * np.pi / 4)) / 2, 1.0,
                                 1.0], atol=1e-15)
+    np.testing.assert_allclose(timedomain.half_cosine_ramp([0.25, 0.5], 0.5), [0.5, 1.0], atol=1e-15)  # short ramps too
     np.testing.assert_array_equal(timedomain.half_cosine_ramp([0, 1], 0.0), [1.0, 1.0])
     np.testing.assert_array_equal(timedomain.half_cosine_ramp([0, 1], -1.0), [1.0, 1.0])
     assert timedomain.half_cosine_ramp(np.array([1, 2]), 4).dtype == float
@@ -565,3 +566,28 @@ def test_seconds_and_the_debug_line(caplog):
     line = [rec.getMessage() for rec in caplog.records if rec.getMessage().startswith("time domain: ")]
     assert line == [f"time domain: {r.periods:.3g} periods, {r.settings['n_steps']} steps of {SMALL.dt:.4g} s, "
                     f"{r.seconds:.2f} s"]
+
+
+def test_checks_every_given_number_of_samples_from_the_first_check():
+    """check_every = 3 (it does not divide twice the first check's sample, 2 x 71): the checks fall on
+    first, first + 3, ... and the run ends on one of them."""
+    co, f, _ = oscillator()
+    r = timedomain.simulate(co, SMALL, f, tol=1e-3, check_every=3)
+    n = SMALL.n_time
+    g = round(r.periods * n) - 1
+    first = int(np.ceil(0.25 * n)) + 2 * n - 1
+    assert (g - first) % 3 == 0 and r.periodicity.size == (g - first) // 3 + 1
+    assert r.settings["check_every"] == 3
+
+
+def test_not_periodic_reports_the_last_check(monkeypatch):
+    """NotPeriodicError's measure is the last periodicity check of the run (recorded here as the march makes
+    them), not another one."""
+    made = []
+    original = timedomain._periodicity
+    monkeypatch.setattr(timedomain, "_periodicity", lambda *a: made.append(original(*a)) or made[-1])
+    co, f, _ = oscillator(c=0.01)
+    with pytest.raises(timedomain.NotPeriodicError) as info:
+        timedomain.simulate(co, SMALL, f, tol=1e-9, max_periods=4)
+    assert len(made) > 3 and made[-2] != made[-1] != made[1]        # so that no other check stands in
+    assert info.value.measure == made[-1]

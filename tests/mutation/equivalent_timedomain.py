@@ -98,4 +98,18 @@ LINES: dict[tuple[str, str], str] = {
     ('with np.errstate(invalid="ignore", divide="ignore"):', 'with np.errstate(invalid=None, divide="ignore"):'):
         "_periodicity's windows are finite (a non-finite one returns NaN above) and its divisor is safe: no invalid "
         "operation occurs, so the errstate's invalid setting changes nothing (tested with warnings as errors)",
+    ("if checks[-1] < tol:", "if checks[-1] <= tol:"): "a check exactly equal to tol: measure zero",
+    ("x, v = self.step(k, x, v, p4, line, a1)", "x, v = self.step(k, x, v, p4, line, None)"):
+        "as the recomputed-a1 entry: with a1 None step computes accel(2k, x, v, p4[2], d1), the value _fin_line "
+        "passed (d1 = delta at the line's start); passing it is a speed-up",
+    ("x, v = self.step(k, x, v, p4, line, a1)", "x, v = self.step(k, x, v, p4, line, )"):
+        "as a1 = None: step's default recomputes the same acceleration",
+    ('with np.errstate(invalid="ignore", divide="ignore"):', 'with np.errstate(divide="ignore"):'):
+        "as invalid=None: no invalid operation occurs in _periodicity (finite windows, safe divisor)",
+    ("rel = np.where(scale > 0, diff / np.where(scale > 0, scale, 1.0), np.where(diff > 0, np.inf, 0.0))",
+     "rel = np.where(scale > 0, diff / np.where(scale >= 0, scale, 1.0), np.where(diff > 0, np.inf, 0.0))"):
+        "where scale == 0 the quotient (now 0/0 or x/0 under the errstate) is discarded by the outer where",
+    ('return float("nan")      # a motion that blew up (NaN compares as periodic below): march raises',
+     'return float("NAN")      # a motion that blew up (NaN compares as periodic below): march raises'):
+        "float() reads nan case-insensitively: the same NaN",
 }
