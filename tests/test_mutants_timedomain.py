@@ -80,6 +80,12 @@ def test_settings_of_a_substepped_run_with_given_options():
     assert timedomain.agreement(r.X, X)["max_amplitude_rel_diff"] < 0.01   # RK4 at h = dt/2 (measured 3e-3)
     lstsq = timedomain.simulate(co, SMALL, f, substeps=2, tol=1e-2, added_mass_inf="lstsq")
     assert lstsq.settings["added_mass_inf"] == "lstsq"
+    # a given A_inf is the kernel's (the oscillator's A is 0: the default choice would give 0)
+    given = timedomain.simulate(co, SMALL, f, tol=1e-2, added_mass_inf=np.full((1, 1), 0.3))
+    np.testing.assert_array_equal(given.kernel.added_mass_inf, [[0.3]])
+    # the defaults: tol 1e-4, 40 periods, a quarter-period ramp
+    s = timedomain.simulate(co, SMALL, f).settings
+    assert (s["tol"], s["max_periods"], s["ramp_periods"], s["substeps"]) == (1e-4, 40, 0.25, 1)
 
 
 def test_the_last_period_is_on_the_grid_times_and_its_spectrum():
@@ -222,6 +228,8 @@ def test_half_cosine_ramp_values():
                                 1.0], atol=1e-15)
     np.testing.assert_allclose(timedomain.half_cosine_ramp([0.25, 0.5], 0.5), [0.5, 1.0], atol=1e-15)  # short ramps too
     np.testing.assert_array_equal(timedomain.half_cosine_ramp([0, 1], 0.0), [1.0, 1.0])
+    no_ramp = timedomain.half_cosine_ramp(np.zeros((2, 3)), 0.0)
+    assert no_ramp.shape == (2, 3) and no_ramp.dtype == float
     np.testing.assert_array_equal(timedomain.half_cosine_ramp([0, 1], -1.0), [1.0, 1.0])
     assert timedomain.half_cosine_ramp(np.array([1, 2]), 4).dtype == float
 

@@ -112,4 +112,23 @@ LINES: dict[tuple[str, str], str] = {
     ('return float("nan")      # a motion that blew up (NaN compares as periodic below): march raises',
      'return float("NAN")      # a motion that blew up (NaN compares as periodic below): march raises'):
         "float() reads nan case-insensitively: the same NaN",
+    ('k0 = np.fft.irfft((coeffs.damping + 1j * w * a) / dt, n=n, axis=0)', 'k0 = np.fft.irfft((coeffs.damping + 1j * w * a) / dt, n=None, axis=0)'): "the coefficients hold the grid's n // 2 + 1 bins (checked) and n "
+        "is even: irfft's default length 2 (bins - 1) is n",
+    ('k0 = np.fft.irfft((coeffs.damping + 1j * w * a) / dt, n=n, axis=0)', 'k0 = np.fft.irfft((coeffs.damping + 1j * w * a) / dt, axis=0)'): "as n=None: irfft's default length is n",
+    ("k1 = np.fft.irfft(1j * coeffs.omega / dt, n=n)", "k1 = np.fft.irfft(1j * coeffs.omega / dt, )"):
+        "as n=None: irfft's default length is n for the grid's n // 2 + 1 bins",
+    ('K = np.fft.irfft(padded / h, n=n * m, axis=0)', 'K = np.fft.irfft(padded / h, n=None, axis=0)'): "padded holds n m // 2 + 1 bins and n m is even: irfft's "
+        "default length is n m",
+    ('K = np.fft.irfft(padded / h, n=n * m, axis=0)', 'K = np.fft.irfft(padded / h, axis=0)'): "as n=None: irfft's default length is n m",
+    ('padded = np.zeros((n * m // 2 + 1,) + k_hat.shape[1:], complex)', 'padded = np.zeros((n * m // 2 + 2,) + k_hat.shape[1:], complex)'): "one more zero bin past the fine Nyquist bin: irfft(n=n m) "
+        "drops it",
+    ('return np.moveaxis(spectral.to_time(np.moveaxis(padded, 0, -1), n_fine), -1, 0)', 'return np.moveaxis(spectral.to_time(np.moveaxis(padded, 0, -1), n_fine), +1, 0)'): "to_time gives a 2-D (k, n_fine) array for "
+        "the 2-D spectra of both callers: axis +1 is axis -1",
+    ("d = coeffs.inertia.shape[0]", "d = coeffs.inertia.shape[1]"): "Coefficients holds a square (d, d) inertia "
+        "(checked with the other matrices): shape[1] = shape[0]",
+    ("return m, m // q", "return m, m / q"): "m is a multiple of q (refused otherwise just above): m / q is the same "
+        "whole number as a float, and the controller stride enters only k % stride and m // stride, which give the same values",
+    ("return np.where(t < length, 0.5 * (1.0 - np.cos(np.pi * np.clip(t, 0, length) / length)), 1.0)",
+     "return np.where(t <= length, 0.5 * (1.0 - np.cos(np.pi * np.clip(t, 0, length) / length)), 1.0)"):
+        "at t = length the formula gives (1 - cos pi) / 2 = 1 exactly, the value after the ramp",
 }
