@@ -342,9 +342,9 @@ def run(module: str, *, fresh: bool = True, rerun: bool = False, sample: int | N
     uncaught = sorted(n for n, s in status.items() if s in UNCAUGHT and n not in EQUIVALENT)
     # a mutant never run is not classified (its diff is not even read): it counts as not caught
     diffs = {n: _diff(dest, n) if status[n] != "not checked" else ([], []) for n in uncaught}
-    message = [n for n in uncaught if status[n] != "not checked" and is_message_text(*diffs[n])]
-    by_rule = {n: r for n in uncaught if n not in message and status[n] != "not checked"
-               and (r := equivalent_reason(*diffs[n]))}
+    # a reviewed equivalence first: a line that is both (a string constant in a literal) is equivalent
+    by_rule = {n: r for n in uncaught if status[n] != "not checked" and (r := equivalent_reason(*diffs[n]))}
+    message = [n for n in uncaught if status[n] != "not checked" and n not in by_rule and is_message_text(*diffs[n])]
     survived = [n for n in uncaught if n not in message and n not in by_rule]
     equivalent = sorted(n for n, s in status.items() if n in EQUIVALENT)
     EQUIVALENT.update(by_rule)
