@@ -59,141 +59,18 @@ SUBSETS = {
                    "test_mutants_timedomain.py", "test_mutants_timedomain_march.py"],
 }
 
-#: mutant name -> why it is equivalent (cannot change any result). Filled from the survivors' review.
-EQUIVALENT: dict[str, str] = {}   # by name (fragile: mutmut renumbers when the code changes); prefer EQUIVALENT_LINES
+#: mutant name -> why it is equivalent, filled by run() from the rules and EQUIVALENT_LINES for the summary.
+EQUIVALENT: dict[str, str] = {}
 
-#: (original line, mutated line) -> why equivalent: reviewed line by line, robust to mutmut's renumbering.
-_FORCED = "forced = np.any(np.abs(f_ext) > 0, axis=-1) | np.any(np.abs(terms.w) > 0, axis=-1)"
-_WIDER = ("eqlin.solve_terms: the mask of bins to iterate on only grows (to every bin); a bin without forcing "
-          "and without wave velocity gets X = 0 and adds zeros to every norm and variance either way (the "
-          "mask is a speed-up)")
-_FOR_DF = "the fixed-point test, change exactly equal to tol: a measure-zero boundary"
-_SQUARE = "H is (n, d, d), checked square by _receptance_of (solve) and documented so (solve_terms): shape[1] = shape[-2] = shape[-1]"
-_FB = "d_omega = float(omega[1] - omega[0]) if omega.ndim == 1 and omega.size >= 2 else 0.0"
-EQUIVALENT_LINES: dict[tuple[str, str], str] = {
-    (_FORCED, _FORCED.replace("> 0, axis=-1) |", "> 0, axis=None) |")): _WIDER,
-    (_FORCED, _FORCED.replace("> 0, axis=-1) |", "> 0, ) |")): _WIDER,
-    (_FORCED, _FORCED.replace("f_ext) > 0", "f_ext) >= 0")): _WIDER,
-    (_FORCED, _FORCED.replace("w) > 0, axis=-1)", "w) > 0, axis=None)")): _WIDER,
-    (_FORCED, _FORCED.replace("w) > 0, axis=-1)", "w) > 0, )")): _WIDER,
-    (_FORCED, _FORCED.replace("w) > 0", "w) >= 0")): _WIDER,
-    ("if history[-1] < tol:", "if history[-1] <= tol:"): _FOR_DF,
-    ("eye = np.eye(H.shape[-1])", "eye = np.eye(H.shape[+1])"): _SQUARE,
-    ("eye = np.eye(H.shape[-1])", "eye = np.eye(H.shape[-2])"): _SQUARE,
-    ("if H.shape[1] != 2:", "if H.shape[2] != 2:"): _SQUARE,
-    ("X = np.linalg.solve(np.eye(H.shape[-1]) - H @ G, complex_response(H, f_ext + F_w)[..., None])[..., 0]",
-     "X = np.linalg.solve(np.eye(H.shape[+1]) - H @ G, complex_response(H, f_ext + F_w)[..., None])[..., 0]"): _SQUARE,
-    ("X = np.linalg.solve(np.eye(H.shape[-1]) - H @ G, complex_response(H, f_ext + F_w)[..., None])[..., 0]",
-     "X = np.linalg.solve(np.eye(H.shape[-2]) - H @ G, complex_response(H, f_ext + F_w)[..., None])[..., 0]"): _SQUARE,
-    ("b = np.stack([np.zeros(n_el), -speed * np.ones(n_el)], axis=1)",
-     "b = np.stack([np.zeros(n_el), -speed / np.ones(n_el)], axis=1)"): "x / 1 == x * 1 exactly",
-    # controller
-    ("if np.all(jumps <= step):", "if np.all(None):"): "skips the no-limit shortcut: the marching path then "
-        "returns the same periodic solution (the shortcut is a speed-up)",
-    ("if np.all(jumps <= step):", "if np.all(jumps < step):"): "a jump exactly equal to the step: clipping by the "
-        "step or following the lag gives the same value",
-    ("yl, d = row.tolist(), float(row[-1])", "yl, d = row.tolist(), float(row[+1])"): "another start value of the "
-        "periodic march: where the limiter catches up with the lag within the period (every case where the "
-        "periodic solution is unique) it is reached whatever the start; only the passes differ",
-    ("yl, d = row.tolist(), float(row[-1])", "yl, d = row.tolist(), float(row[-2])"): "as row[+1]: another start "
-        "value of the periodic march",
-    ("if mismatch <= tol:", "if mismatch < tol:"): "a mismatch exactly equal to tol (1e-12 rad): measure zero",
-    ("if yk - d > step:", "if yk - d >= step:"): "yk - d == step: d + step equals yk, the same value",
-    ("elif d - yk > step:", "elif d - yk >= step:"): "d - yk == step: d - step equals yk, the same value",
-    ("spectrum = np.zeros(u.shape[:-1] + (n * q // 2 + 1,), dtype=complex)",
-     "spectrum = np.zeros(u.shape[:-1] + (n * q // 2 - 1,), dtype=complex)"): "the fine spectrum's bins past the "
-        "coarse n // 2 + 1 hold only zeros: irfft pads or truncates zeros, the same signal",
-    ("spectrum = np.zeros(u.shape[:-1] + (n * q // 2 + 1,), dtype=complex)",
-     "spectrum = np.zeros(u.shape[:-1] + (n * q // 3 + 1,), dtype=complex)"): "as n q // 2 - 1 (n q // 3 + 1 >= "
-        "n // 2 + 1 for every q >= 2): only zero bins differ",
-    ("spectrum = np.zeros(u.shape[:-1] + (n * q // 2 + 1,), dtype=complex)",
-     "spectrum = np.zeros(u.shape[:-1] + (n * q // 2 + 2,), dtype=complex)"): "one more zero bin, truncated by irfft",
-    ("y = lfilter([1.0], [1.0, -a], b * (c + shifted), axis=-1)",
-     "y = lfilter([1.0], [1.0, -a], b * (c + shifted), )"): "lfilter's default axis is -1",
-    # forces
-    ("arr = np.array(arr, copy=True)", "arr = np.array(arr, )"): "np.array copies by default",
-    ("arr.flags.writeable = False", "arr.flags.writeable = None"): "numpy takes None as False for a flag",
-    ("self._driven = np.isin(self._fin_rows, self.controller.fins)[:, None].astype(float)",
-     "self._driven = np.isin(self._fin_rows, self.controller.fins)[:, None].astype(None)"): "astype(None) is float64",
-    ("np.all(np.abs(t - self.t) <= 1e-9 * (1.0 + np.abs(self.t[-1]))))",
-     "np.all(np.abs(t - self.t) < 1e-9 * (1.0 + np.abs(self.t[-1]))))"): "an offset exactly at the tolerance: measure zero",
-    ("np.all(np.abs(t - self.t) <= 1e-9 * (1.0 + np.abs(self.t[-1]))))",
-     "np.all(np.abs(t - self.t) <= 1e-9 * (2.0 + np.abs(self.t[-1]))))"): "the round-off tolerance 1e-9 (1 + T) "
-        "vs 1e-9 (2 + T), T the period (> 10 s for every craft grid): under 10 % wider, only an offset at the edge differs",
-    ("safe = np.where(speed > 0, speed, 1.0)", "safe = np.where(speed > 0, speed, 2.0)"):
-        "safe divides va and vn, both 0 where speed = 0: 0 / 1 = 0 / 2",
-    ("x, v = np.asarray(x, dtype=float), np.asarray(v, dtype=float)",
-     "x, v = np.asarray(x, dtype=None), np.asarray(v, dtype=float)"): "x enters float arithmetic only (never written in place)",
-    ("x, v = np.asarray(x, dtype=float), np.asarray(v, dtype=float)",
-     "x, v = np.asarray(x, ), np.asarray(v, dtype=float)"): "x enters float arithmetic only (never written in place)",
-    ("x, v = np.asarray(x, dtype=float), np.asarray(v, dtype=float)",
-     "x, v = np.asarray(x, dtype=float), np.asarray(v, dtype=None)"): "v enters float arithmetic only (never written in place)",
-    ("x, v = np.asarray(x, dtype=float), np.asarray(v, dtype=float)",
-     "x, v = np.asarray(x, dtype=float), np.asarray(v, )"): "v enters float arithmetic only (never written in place)",
-    ("batch = np.broadcast_shapes(*(p[0].shape[:-2] for p in parts))",
-     "batch = np.broadcast_shapes(*(p[1].shape[:-2] for p in parts))"):
-        "p is a group's (lift, drag), computed on the same broadcast state: both have the same shape",
-    # spectral
-    ("if np.all(np.abs(f - k * d) <= rtol * 1e3 * np.maximum(f, d)):",
-     "if np.all(np.abs(f - k * d) < rtol * 1e3 * np.maximum(f, d)):"): "a misfit exactly equal to the tolerance: measure zero",
-    ("if np.all(np.abs(f - k * d) <= rtol * 1e3 * np.maximum(f, d)):",
-     "if np.all(np.abs(f - k * d) <= rtol * 1001.0 * np.maximum(f, d)):"): "the search's tolerance 0.1 % wider: only a "
-        "misfit within 0.1 % of the tolerance edge (1e3 rtol, itself a choice) could differ",
-    ("bad = np.abs(f - k * self.d_omega) > rtol * np.maximum(np.abs(f), self.d_omega)",
-     "bad = np.abs(f - k * self.d_omega) >= rtol * np.maximum(np.abs(f), self.d_omega)"): "a misfit exactly equal to rtol: measure zero",
-    ("if self.n_time > 4 and np.any(k > self.n_time // 2):",
-     "if self.n_time > 5 and np.any(k > self.n_time // 2):"): "n_time is an even integer (checked): > 4 and > 5 agree",
-    ("if self.n_time > 4 and np.any(k > self.n_time // 2):",
-     "if self.n_time > 4 and np.any(k > self.n_time / 2):"): "n_time is even (checked): n_time / 2 == n_time // 2",
-    ("while (n_time // 2) * d_omega < need:", "while (n_time / 2) * d_omega < need:"):
-        "n_time is a power of two >= 4 in this loop: n_time / 2 == n_time // 2",
-    ("if grid.nyquist < 2.0 * f.max() * (1 - rtol):", "if grid.nyquist <= 2.0 * f.max() * (1 - rtol):"):
-        "a Nyquist frequency exactly at the limit: measure zero",
-    ("return np.fft.irfft(c, n=n_time, axis=-1)", "return np.fft.irfft(c, n=None, axis=-1)"):
-        "X has n_time // 2 + 1 bins (documented) and n_time is even: irfft's default n = 2 (bins - 1) = n_time",
-    ("return np.fft.irfft(c, n=n_time, axis=-1)", "return np.fft.irfft(c, axis=-1)"):
-        "as n=None: irfft's default n is n_time for the documented n_time // 2 + 1 bins",
-    ("return np.fft.irfft(c, n=n_time, axis=-1)", "return np.fft.irfft(c, n=n_time, )"): "irfft's default axis is -1",
-    ("X = np.fft.rfft(x, axis=-1) * (2.0 / n_time)", "X = np.fft.rfft(x, ) * (2.0 / n_time)"): "rfft's default axis is -1",
-    (_FB, _FB.replace("omega[1] - omega[0]", "omega[1] + omega[0]")): "an accepted omega has omega[0] = 0 (to "
-        "1e-12 d_omega, the check below): the two spacings agree",
-    (_FB, _FB.replace("omega.size >= 2", "omega.size > 2")): "size 2 is rejected by the size >= 3 check below "
-        "whatever d_omega is",
-    (_FB, _FB.replace("omega.size >= 2", "omega.size >= 3")): "as the size > 2 mutant: size 2 is rejected below",
-    (_FB, _FB.replace("else 0.0", "else 1.0")): "the else case (not 1-D or fewer than 2 values) is rejected by the "
-        "ndim / size checks below before d_omega is looked at",
-    # seaway
-    ("if not np.sum(m0) > 1e-9 * _h13(h13) ** 2 / 16.0:", "if not np.sum(m0) >= 1e-9 * _h13(h13) ** 2 / 16.0:"):
-        "a variance exactly at the threshold: measure zero",
-    ("with np.errstate(divide=\"ignore\", over=\"ignore\", invalid=\"ignore\", under=\"ignore\"):",
-     "with np.errstate(divide=\"ignore\", over=\"ignore\", invalid=\"ignore\", under=None):"):
-        "numpy ignores underflow by default",
-    ("with np.errstate(divide=\"ignore\", over=\"ignore\", invalid=\"ignore\", under=\"ignore\"):",
-     "with np.errstate(divide=\"ignore\", over=\"ignore\", invalid=\"ignore\", ):"): "numpy ignores underflow by default",
-    ("return np.where((w > 0) & (decay < 745.0), p, 0.0)", "return np.where((w >= 0) & (decay < 745.0), p, 0.0)"):
-        "at w = 0 the decay is inf, so decay < 745 is False there either way",
-    ("return np.where((w > 0) & (decay < 745.0), p, 0.0)", "return np.where((w > 0) & (decay <= 745.0), p, 0.0)"):
-        "a decay exactly 745: measure zero",
-    ("if np.any(d <= 0) or np.ptp(d) > 1e-9 * d.mean():", "if np.any(d <= 0) or np.ptp(d) >= 1e-9 * d.mean():"):
-        "a spread exactly equal to the tolerance: measure zero (the spread of valid spacings is > 0 or both are 0 "
-        "with mean > 0)",
-    ("if abs(c) < 1e-15:", "if abs(c) <= 1e-15:"): "|c| exactly 1e-15: measure zero",
-    ("if c < 0:", "if c <= 0:"): "c == 0 has returned on the line before (|c| < 1e-15)",
-    ("rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)",
-     "rng = seed if (isinstance(seed, np.random.Generator)) and False else np.random.default_rng(seed)"):
-        "np.random.default_rng returns a Generator passed to it unaltered (numpy documents it): the same stream",
-    ("arg, _, _ = _phase_arg(t, x, amplitude, omega_e, phase, speed_knots, heading_deg)",
-     "arg, _, _ = _phase_arg(t, x, None, omega_e, phase, speed_knots, heading_deg)"):
-        "_phase_arg does not use its amplitude argument",
-}
+#: (original line, mutated line) -> why equivalent: one table per module, reviewed line by line (robust to
+#: mutmut's renumbering), read from tests/mutation/equivalent_<module>.py so that reviews of different modules
+#: do not edit one dict.
+EQUIVALENT_LINES: dict[tuple[str, str], str] = {}
 
-# Per-module tables, one file each (tests/mutation/equivalent_<module>.py, with LINES = {(original, mutated): why}
-# and optionally NAMES = {mutant name: why}), so that reviews of different modules do not edit one dict.
-for _f in sorted(Path(__file__).with_name("equivalent_x.py").parent.glob("equivalent_*.py")):
+for _f in sorted(Path(__file__).parent.glob("equivalent_*.py")):
     _ns: dict = {}
     exec(compile(_f.read_text(), str(_f), "exec"), _ns)
-    EQUIVALENT_LINES.update({(a.strip(), b.strip()): why for (a, b), why in _ns.get("LINES", {}).items()})
-    EQUIVALENT.update(_ns.get("NAMES", {}))
+    EQUIVALENT_LINES.update({(a.strip(), b.strip()): why for (a, b), why in _ns["LINES"].items()})
 
 
 #: mutmut statuses of a mutant the tests did not catch (the rest: killed, timeout, segfault = caught).
